@@ -1,0 +1,49 @@
+# Two commands do all the set-up on a fresh Debian 12 machine:
+#   make study   installs what is missing, then runs the whole default (laptop-scale) study
+#   make test    installs what is missing, then runs the test suite
+# Both are idempotent: the install steps are stamp files that are only rebuilt when their inputs change.
+
+SHELL := /bin/bash
+VENV ?= .venv
+# The venv is built on Debian's own python3, the same interpreter YADE embeds.
+PYTHON ?= /usr/bin/python3
+SNAKEMAKE := $(VENV)/bin/snakemake
+CORES ?= 2
+CONFIG ?= config/config.yaml
+DEBIAN_PACKAGES := yade python3-h5py python3-numpy python3-venv
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+
+.PHONY: study test bench tables lint install clean-runs
+
+install: $(VENV)/.installed .debian-installed
+
+# YADE scripts run on Debian's system Python, so they may only use Debian's python3 packages.
+.debian-installed:
+	@missing=""; for p in $(DEBIAN_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then \
+	  echo "installing Debian packages:$$missing"; \
+	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq $$missing; \
+	fi
+	@yade --version 2>/dev/null | head -1 || (echo "yade not runnable after install" && exit 1)
+	@touch $@
+
+$(VENV)/.installed: requirements.txt | .debian-installed
+	@test -x $(VENV)/bin/python || $(PYTHON) -m venv $(VENV)
+	$(VENV)/bin/pip install -q --disable-pip-version-check -r requirements.txt
+	@touch $@
+
+study: install
+	$(SNAKEMAKE) --profile profiles/default --configfile $(CONFIG) --cores $(CORES)
+
+test: install
+	$(VENV)/bin/python -m pytest tests -v -ra
+
+bench: install
+	$(VENV)/bin/python analysis/benchmark.py --config $(CONFIG)
+
+# Rebuild every table and figure from finished records only (no simulation is rerun).
+tables: install
+	$(SNAKEMAKE) --profile profiles/default --configfile $(CONFIG) --cores $(CORES) tables
+
+lint: install
+	$(SNAKEMAKE) --lint --configfile $(CONFIG)

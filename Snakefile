@@ -1,0 +1,29 @@
+# Brittle fracture with YADE: a reproduction of Klejment (2020), see README.md.
+#
+#   snakemake --profile profiles/default                 the whole default (laptop-scale) study
+#   snakemake --profile profiles/default tables          tables and figures from finished records only
+#   snakemake --configfile config/smoke.yaml ...         the tiny scenario the integration tests run
+
+from snakemake.utils import min_version
+
+min_version("9.0")
+
+
+configfile: "config/config.yaml"
+
+
+include: "rules/common.smk"
+include: "rules/packing.smk"
+include: "rules/uniaxial_compression.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        study_outputs(),
+
+
+rule tables:
+    # Rebuilds every table and figure from the records on disk; a missing record is an error, not a rerun.
+    input:
+        study_outputs(),

@@ -1,0 +1,50 @@
+"""Reading the HDF5 records the YADE scenes write (one file per run).
+
+A record has a group `series` (one 1-D dataset per recorded quantity, same length) and attributes:
+`params` (JSON of every run parameter), `status` ('ok' or 'unstable'), `stop_reason`, `dt`,
+`dt_bound_eq21`, `dt_bound_pwave`, `dt_fraction`, `yade_version`, `threads`, `wall_seconds`, ...
+"""
+import json
+from dataclasses import dataclass, field
+
+import h5py
+import numpy as np
+import pandas as pd
+
+
+@dataclass
+class Record:
+    path: str
+    series: pd.DataFrame
+    attrs: dict = field(default_factory=dict)
+    datasets: dict = field(default_factory=dict)
+
+    @property
+    def params(self):
+        return self.attrs.get("params", {})
+
+    @property
+    def stable(self):
+        return self.attrs.get("status") == "ok"
+
+
+def _decode(value):
+    if isinstance(value, bytes):
+        value = value.decode()
+    if isinstance(value, str) and value[:1] in "[{":
+        try:
+            return json.loads(value)
+        except ValueError:
+            return value
+    if isinstance(value, np.generic):
+        return value.item()
+    return value
+
+
+def read_record(path):
+    """Load one record: series as a DataFrame, attributes decoded, other datasets as arrays."""
+    with h5py.File(path, "r") as f:
+        series = pd.DataFrame({k: f["series"][k][()] for k in f["series"]})
+        attrs = {k: _decode(v) for k, v in f.attrs.items()}
+        datasets = {k: f[k][()] for k in f if k != "series" and isinstance(f[k], h5py.Dataset)}
+    return Record(path=path, series=series, attrs=attrs, datasets=datasets)

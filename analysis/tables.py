@@ -1,0 +1,42 @@
+"""Writing the report tables: every table goes out as CSV and, where asked, as Markdown.
+
+Claims tables (one row per finding of the study) share the columns of CLAIM_COLUMNS:
+claim, study (what the study says, with its number where it gives one), ours (our measured figure),
+verdict ('reproduced', 'partly reproduced', 'not reproduced', 'not testable here'), note.
+"""
+import os
+
+import pandas as pd
+
+CLAIM_COLUMNS = ["claim", "study", "ours", "verdict", "note"]
+
+
+def write_table(frame, csv_path, md_path=None, float_format="%.4g"):
+    """Write `frame` as CSV (and Markdown) through temporary files, so a failure leaves no half table."""
+    os.makedirs(os.path.dirname(os.path.abspath(csv_path)), exist_ok=True)
+    tmp = csv_path + ".tmp"
+    frame.to_csv(tmp, index=False, float_format=float_format)
+    os.replace(tmp, csv_path)
+    if md_path:
+        tmp = md_path + ".tmp"
+        with open(tmp, "w") as f:
+            f.write(frame.to_markdown(index=False, floatfmt=".4g"))
+            f.write("\n")
+        os.replace(tmp, md_path)
+
+
+def claims_frame(rows):
+    """Claims table from a list of dicts with the keys of CLAIM_COLUMNS."""
+    frame = pd.DataFrame(rows)
+    for column in CLAIM_COLUMNS:
+        if column not in frame:
+            frame[column] = ""
+    return frame[CLAIM_COLUMNS]
+
+
+def save_figure(fig, path):
+    """Save a matplotlib figure atomically."""
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    tmp = path + ".tmp.png"
+    fig.savefig(tmp, dpi=120, bbox_inches="tight")
+    os.replace(tmp, path)

@@ -1,0 +1,48 @@
+rule uniaxial_compression_run:
+    # One parameter set of the study's Tables 2 and 4 compressed to failure (or the strain cap).
+    input:
+        packing=packing_file(config["uniaxial_compression"]["packing"]) if scene_enabled("uniaxial_compression") else [],
+    output:
+        record=f"{RESULTS}/runs/uniaxial_compression/{{set_id}}.h5",
+    params:
+        run=uniaxial_run_params,
+    log:
+        f"{RESULTS}/logs/uniaxial_compression/{{set_id}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/uniaxial_compression/{{set_id}}.tsv"
+    threads: 1
+    resources:
+        **resources_for("uniaxial_compression_run"),
+    shell:
+        "{YADE} -n -j{threads} -x yade_scripts/uniaxial_compression.py --packing {input.packing}"
+        " --params {params.run:q} --out {output.record} > {log} 2>&1"
+
+
+rule uniaxial_compression_tables:
+    # Macro E and nu, energy shares and the Section 4.2.4 claims, each beside the study's numbers.
+    input:
+        records=uniaxial_records(),
+        sets=config["uniaxial_compression"]["parameter_sets"] if scene_enabled("uniaxial_compression") else [],
+    output:
+        micro_macro=f"{RESULTS}/tables/uniaxial_micro_macro.csv",
+        micro_macro_md=f"{RESULTS}/tables/uniaxial_micro_macro.md",
+        energy=f"{RESULTS}/tables/uniaxial_energy_shares.csv",
+        energy_md=f"{RESULTS}/tables/uniaxial_energy_shares.md",
+        claims=f"{RESULTS}/tables/uniaxial_claims.csv",
+        stress_strain_940=f"{RESULTS}/figures/uniaxial_stress_strain_940.png",
+        stress_strain_2260=f"{RESULTS}/figures/uniaxial_stress_strain_2260.png",
+        energy_figure=f"{RESULTS}/figures/uniaxial_energy_shares.png",
+        young_figure=f"{RESULTS}/figures/uniaxial_micro_vs_macro_young.png",
+    params:
+        reference=config["reference_dir"],
+        tables=f"{RESULTS}/tables",
+        figures=f"{RESULTS}/figures",
+    log:
+        f"{RESULTS}/logs/uniaxial_compression_tables.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/uniaxial_compression_tables.tsv"
+    resources:
+        **resources_for("tables"),
+    shell:
+        "{PYTHON} -m analysis.uniaxial_tables --records {input.records} --reference {params.reference}"
+        " --tables {params.tables} --figures {params.figures} > {log} 2>&1"

@@ -1,0 +1,507 @@
+"""What every scene shares: the beam bond law, time step, records, stop criteria and provenance.
+
+Imported by the scene scripts (`uniaxial_compression.py`, ...), which run inside YADE 2023.02a on
+Debian's system Python: only the standard library, numpy and h5py (Debian packages) are used here.
+
+Units are SI throughout. The bond law is the study's BrittleBeamPrms (Section 3.3.2, Eq. 17-19)
+imposed on YADE's cohesive-frictional law (CohFrictPhys + Law2_ScGeom6D_CohFrictPhys_CohesionMoment).
+"""
+import json
+import math
+import os
+import signal
+import socket
+import sys
+import time
+
+import h5py
+import numpy as np
+from yade import *  # noqa: F401,F403  (O, Sphere, CohFrictMat, engines... live in yade's namespace)
+from yade import utils
+from yade.minieigenHP import Vector3
+import yade.config
+
+# ---------------------------------------------------------------------------------------------
+# Command line: every scene script is `yade -n -jN -x <scene>.py --params P.json --out R.h5 ...`
+
+
+def parse_args(argv=None, extra=()):
+    """Parse the scene's command line. `extra` lists additional required file options."""
+    import argparse
+
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--params", required=True, help="JSON file or JSON string of run parameters")
+    parser.add_argument("--out", required=True, help="HDF5 record to write (atomically)")
+    for name in extra:
+        parser.add_argument("--" + name, required=True)
+    args = parser.parse_args(sys.argv[1:] if argv is None else argv)
+    text = args.params
+    params = json.loads(open(text).read() if os.path.exists(text) else text)
+    return args, params
+
+
+def log(msg):
+    """One progress line on stdout (the rule redirects it into the run's log file)."""
+    print(f"[{time.strftime('%H:%M:%S')}] {msg}", flush=True)
+
+
+# ---------------------------------------------------------------------------------------------
+# Packings (written by packing/make_packing.py)
+
+
+def load_packing(path):
+    """Return (centres (N,3), radii (N,), attrs dict) of a packing file."""
+    with h5py.File(path, "r") as f:
+        centres = f["centres"][()]
+        radii = f["radii"][()]
+        attrs = {k: _attr(v) for k, v in f.attrs.items()}
+    return centres, radii, attrs
+
+
+def _attr(v):
+    if isinstance(v, bytes):
+        v = v.decode()
+    if isinstance(v, str) and v[:1] in "[{":
+        try:
+            return json.loads(v)
+        except ValueError:
+            return v
+    if isinstance(v, np.generic):
+        return v.item()
+    return v
+
+
+# ---------------------------------------------------------------------------------------------
+# The beam bond law (study Eq. 17-19)
+
+
+def beam_properties(E, nu, r1, r2):
+    """Stiffnesses of the study's cylindrical beam between spheres r1, r2 (Eq. 19).
+
+    Rb = (r1 + r2)/2, L = r1 + r2, A = pi Rb^2, I = pi Rb^4/4, J = pi Rb^4/2, G = E/(2(1+nu)).
+    Returns a dict with kn = EA/L, ks = GA/L, kr (bending) = EI/L, ktw (twisting) = GJ/L and A, I, J, Rb.
+    """
+    rb = 0.5 * (r1 + r2)
+    length = r1 + r2
+    area = math.pi * rb ** 2
+    inertia = math.pi * rb ** 4 / 4.0
+    polar = math.pi * rb ** 4 / 2.0
+    shear_modulus = E / (2.0 * (1.0 + nu))
+    return {
+        "kn": E * area / length,
+        "ks": shear_modulus * area / length,
+        "kr": E * inertia / length,
+        "ktw": shear_modulus * polar / length,
+        "A": area,
+        "I": inertia,
+        "J": polar,
+        "Rb": rb,
+    }
+
+
+def beam_strengths(cohesion, beam):
+    """Break thresholds of one beam from the Mohr-Coulomb cohesion C (Pa).
+
+    Pure tension Fr0 = C A; pure shear at zero normal stress Fs0 = C A (Eq. 18: tau = C + sigma_N tan phi,
+    so the compressive normal force adds Fn tan phi on top); pure twisting Mt0 = C J / Rb (shear stress
+    C at the beam's rim); pure bending Mb0 = C I / Rb (normal stress C at the rim).
+    """
+    return {
+        "Fr0": cohesion * beam["A"],
+        "Fs0": cohesion * beam["A"],
+        "Mt0": cohesion * beam["J"] / beam["Rb"],
+        "Mb0": cohesion * beam["I"] / beam["Rb"],
+    }
+
+
+def eq17_damage(fn_tension, fs, mt, mb, thresholds, tan_angle, fn_compression):
+    """Left side of the study's combined criterion Eq. 17; the bond breaks when it is >= 1.
+
+    Tension enters through Fr/Fr0; compression raises the shear threshold by Eq. 18
+    (Fs0 + Fn tan phi) rather than entering Fr/Fr0 with a negative sign, so it is counted once.
+    """
+    fs0 = thresholds["Fs0"] + max(fn_compression, 0.0) * tan_angle
+    return (max(fn_tension, 0.0) / thresholds["Fr0"] + fs / fs0
+            + mt / thresholds["Mt0"] + mb / thresholds["Mb0"])
+
+
+def cohesive_material(young, nu, density, friction, label="bonded"):
+    """CohFrictMat for bonded particles.
+
+    YADE's `poisson` is the ks/kn ratio, not a Poisson's ratio; with the beam of Eq. 19
+    ks/kn = G/E = 1/(2(1+nu)). That ratio governs only contacts formed after breakage (their
+    kn = 2 E R1 R2/(R1+R2), YADE's formula); bonds get the beam values imposed in `bond_packing`.
+    Cohesion on the material is a placeholder large enough that nothing breaks during bonding.
+    """
+    return CohFrictMat(
+        young=young,
+        poisson=1.0 / (2.0 * (1.0 + nu)),
+        density=density,
+        frictionAngle=math.atan(friction),
+        normalCohesion=1e300,
+        shearCohesion=1e300,
+        isCohesive=True,
+        fragile=True,
+        momentRotationLaw=True,
+        etaRoll=-1,
+        etaTwist=-1,
+        label=label,
+    )
+
+
+def wall_material(young, label="walls"):
+    """Frictionless elastic walls (the study's NRotElasticWallPrms: normal repulsion only)."""
+    return FrictMat(young=young, poisson=1.0, frictionAngle=0.0, density=1000.0, label=label)
+
+
+def cohesive_engines(detection_factor, damping, extra_bound=(), extra_geom=(), rotations=True):
+    """Engine list of a bonded scene: collider, beam law, wall law, integrator (no gravity)."""
+    return [
+        ForceResetter(),
+        InsertionSortCollider([Bo1_Sphere_Aabb(aabbEnlargeFactor=detection_factor, label="bo1s")]
+                              + list(extra_bound), label="collider"),
+        InteractionLoop(
+            [Ig2_Sphere_Sphere_ScGeom6D(interactionDetectionFactor=detection_factor, label="ig2ss")]
+            + list(extra_geom),
+            [Ip2_CohFrictMat_CohFrictMat_CohFrictPhys(setCohesionNow=True, setCohesionOnNewContacts=False,
+                                                      label="ip2coh"),
+             Ip2_FrictMat_FrictMat_FrictPhys()],
+            [Law2_ScGeom6D_CohFrictPhys_CohesionMoment(useIncrementalForm=True, always_use_moment_law=False,
+                                                       label="law"),
+             Law2_ScGeom_FrictPhys_CundallStrack()],
+        ),
+        NewtonIntegrator(damping=damping, kinSplit=True, label="newton"),
+    ]
+
+
+def is_bond(i):
+    return isinstance(i.phys, CohFrictPhys) and not i.phys.cohesionBroken
+
+
+def bond_packing(E, nu, cohesion, tan_angle, criterion):
+    """Bond every pair within the detection range and impose the beam law exactly on each bond.
+
+    Must be called once the engines from `cohesive_engines` are in O.engines. Runs one step at a
+    vanishing time step so that YADE creates the cohesive interactions without moving anything,
+    then per bond: beam stiffnesses (Eq. 19), strengths (Eq. 18 in forces), and the equilibrium
+    penetration `unp` set to the present overlap so bonds across small gaps start stress-free.
+    Returns the number of bonds.
+    """
+    dt_run = O.dt
+    O.dt = 1e-30
+    O.step()
+    O.dt = dt_run
+    O.engines[1].boundDispatcher.functors[0].aabbEnlargeFactor = 1.0
+    O.engines[2].geomDispatcher.functors[0].interactionDetectionFactor = 1.0
+    count = 0
+    for i in O.interactions:
+        if not isinstance(i.phys, CohFrictPhys):
+            continue
+        r1, r2 = O.bodies[i.id1].shape.radius, O.bodies[i.id2].shape.radius
+        beam = beam_properties(E, nu, r1, r2)
+        strength = beam_strengths(cohesion, beam)
+        p = i.phys
+        p.kn, p.ks, p.kr, p.ktw = beam["kn"], beam["ks"], beam["kr"], beam["ktw"]
+        p.unp = i.geom.penetrationDepth
+        p.tangensOfFrictionAngle = tan_angle
+        p.cohesionBroken = False
+        if criterion == "yade":
+            # YADE checks, every step in C++: tension -Fn > normalAdhesion; shear
+            # |Fs| > shearAdhesion + Fn tan(phi) (Eq. 18 in forces). Moments never break a bond in 2023.02a.
+            p.normalAdhesion, p.shearAdhesion = strength["Fr0"], strength["Fs0"]
+        else:
+            # Eq. 17 is checked from Python (Eq17Breaker); C++ must not break the bond first.
+            p.normalAdhesion, p.shearAdhesion = 1e300, 1e300
+        p.shearForce = Vector3(0, 0, 0)
+        p.moment_bending = Vector3(0, 0, 0)
+        p.moment_twist = Vector3(0, 0, 0)
+        count += 1
+    return count
+
+
+def break_bond(phys, friction):
+    """Turn a bond into a frictional contact (what YADE does itself when its criterion trips)."""
+    phys.cohesionBroken = True
+    phys.normalAdhesion = 0.0
+    phys.shearAdhesion = 0.0
+    phys.tangensOfFrictionAngle = friction
+
+
+class BondBook:
+    """Counts intact bonds and gives contacts formed by breakage the frictional coefficient.
+
+    YADE has one friction coefficient per contact and uses it both in the bond's shear strength
+    (tan phi of Eq. 18) and, after a shear break, as the contact's friction; this resets broken
+    contacts to the study's dynamic friction each time it is called. With criterion 'eq17' it also
+    applies the study's combined criterion (Eq. 17) and breaks the bonds that reach it.
+    """
+
+    def __init__(self, E, nu, cohesion, tan_angle, friction, criterion):
+        self.E, self.nu, self.cohesion = E, nu, cohesion
+        self.tan_angle, self.friction, self.criterion = tan_angle, friction, criterion
+        self.initial = None
+        self.thresholds = {}
+        self.broken_positions = []  # (step, x, y, z) of each bond break seen
+
+    def _thresholds(self, i):
+        key = (i.id1, i.id2)
+        t = self.thresholds.get(key)
+        if t is None:
+            beam = beam_properties(self.E, self.nu, O.bodies[i.id1].shape.radius, O.bodies[i.id2].shape.radius)
+            t = self.thresholds[key] = beam_strengths(self.cohesion, beam)
+        return t
+
+    def update(self):
+        """Check every bond once; return intact-bond count and elastic energies (J).
+
+        Bond energies are 0.5 F^2/k per mode over intact bonds; `E_contacts` is the elastic
+        energy (normal + shear) of frictional particle contacts. YADE's own normElastEnergy() etc.
+        are not used: in 2023.02a they static-cast every contact to CohFrictPhys, so wall contacts
+        (FrictPhys) yield garbage bending and twisting energies.
+        """
+        intact = 0
+        e_normal = e_shear = e_bending = e_twisting = e_contacts = 0.0
+        eq17 = self.criterion == "eq17"
+        for i in O.interactions:
+            p = i.phys
+            if type(p) is not CohFrictPhys:
+                continue
+            if p.cohesionBroken:
+                if p.tangensOfFrictionAngle != self.friction:
+                    p.tangensOfFrictionAngle = self.friction
+                e_contacts += 0.5 * (p.normalForce.squaredNorm() / p.kn + p.shearForce.squaredNorm() / p.ks)
+                continue
+            if eq17:
+                fn = p.normalForce.dot(i.geom.normal)  # > 0 in compression
+                damage = eq17_damage(-fn, p.shearForce.norm(), p.moment_twist.norm(), p.moment_bending.norm(),
+                                     self._thresholds(i), self.tan_angle, fn)
+                if damage >= 1.0:
+                    break_bond(p, self.friction)
+                    continue
+            intact += 1
+            e_normal += 0.5 * p.normalForce.squaredNorm() / p.kn
+            e_shear += 0.5 * p.shearForce.squaredNorm() / p.ks
+            e_bending += 0.5 * p.moment_bending.squaredNorm() / p.kr
+            e_twisting += 0.5 * p.moment_twist.squaredNorm() / p.ktw
+        if self.initial is None:
+            self.initial = intact
+        return {"bonds_intact": intact, "E_normal": e_normal, "E_shear": e_shear, "E_bending": e_bending,
+                "E_twisting": e_twisting, "E_contacts": e_contacts}
+
+    def check_eq17(self):
+        """Engine hook: apply Eq. 17 between records (the energies it returns are not needed)."""
+        self.update()
+
+
+# ---------------------------------------------------------------------------------------------
+# Time step
+
+
+def eq21_bound(density, E, rmin, rmax):
+    """The study's stability bound, Eq. 21: dt <= sqrt((4/3 pi rho Rmin^3) / (E Rmax))."""
+    return math.sqrt((4.0 / 3.0 * math.pi * density * rmin ** 3) / (E * rmax))
+
+
+def pwave_bound(density, E, rmin):
+    """YADE's PWaveTimeStep for one material: Rmin sqrt(rho / E)."""
+    return rmin * math.sqrt(density / E)
+
+
+def choose_time_step(density, E, rmin, rmax, fraction, allow_above_bound=False):
+    """dt = fraction x min(Eq. 21, P-wave estimate). Returns the dict recorded with the run."""
+    bound_eq21 = eq21_bound(density, E, rmin, rmax)
+    bound_pwave = pwave_bound(density, E, rmin)
+    bound = min(bound_eq21, bound_pwave)
+    if fraction > 1.0 and not allow_above_bound:
+        raise SystemExit(f"dt_fraction = {fraction} puts dt above the stability bound {bound:.3e} s "
+                         f"(Eq. 21: {bound_eq21:.3e} s, P-wave: {bound_pwave:.3e} s); "
+                         "set dt_fraction in (0, 1] or allow_dt_above_bound: true for a stability study")
+    return {
+        "dt": fraction * bound,
+        "dt_fraction": fraction,
+        "dt_bound_eq21": bound_eq21,
+        "dt_bound_pwave": bound_pwave,
+        "dt_rule": "dt = dt_fraction * min(Eq. 21 bound, YADE P-wave estimate) for the stiffest material "
+                   "and the smallest particle",
+    }
+
+
+def stiffness_time_step():
+    """YADE's GlobalStiffnessTimeStepper estimate from the actual contact stiffnesses (a check)."""
+    stepper = GlobalStiffnessTimeStepper(timestepSafetyCoefficient=1.0, defaultDt=O.dt)
+    stepper.computeTimeStep = True  # noqa: attribute exists on the engine
+    saved = O.engines
+    dt_saved = O.dt
+    O.engines = saved[:-1] + [stepper] + saved[-1:]
+    stepper.dead = False
+    O.dt = 1e-30
+    O.step()
+    estimate = O.dt
+    O.engines = saved
+    O.dt = dt_saved
+    return estimate
+
+
+# ---------------------------------------------------------------------------------------------
+# Records
+
+
+class Record:
+    """Time series of a run, kept in memory and written once, atomically, as HDF5."""
+
+    def __init__(self, columns):
+        self.columns = list(columns)
+        self.rows = []
+
+    def add(self, **values):
+        self.rows.append([float(values[c]) for c in self.columns])
+
+    def last(self, column):
+        return self.rows[-1][self.columns.index(column)] if self.rows else float("nan")
+
+    def column(self, column):
+        j = self.columns.index(column)
+        return np.array([r[j] for r in self.rows])
+
+    def write(self, path, attrs, extra_datasets=None):
+        """Write to `path + '.tmp'` then rename: a killed run never leaves a finished-looking file."""
+        tmp = path + ".tmp"
+        data = np.array(self.rows, dtype=float).reshape(-1, len(self.columns))
+        with h5py.File(tmp, "w") as f:
+            series = f.create_group("series")
+            for j, c in enumerate(self.columns):
+                series.create_dataset(c, data=data[:, j])
+            for name, value in (extra_datasets or {}).items():
+                f.create_dataset(name, data=np.asarray(value))
+            for k, v in attrs.items():
+                f.attrs[k] = v if isinstance(v, (int, float, str, np.number)) else json.dumps(v)
+        os.replace(tmp, path)
+
+
+def provenance(params, timestep, extra=None):
+    """Attributes stored with every record."""
+    attrs = {
+        "params": params,
+        "seed": params.get("seed", -1),
+        "yade_version": yade.config.version,
+        "threads": O.numThreads,
+        "host": socket.gethostname(),
+        "python": sys.version.split()[0],
+        "script": os.path.basename(sys.argv[0]),
+        "started_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+    }
+    attrs.update(timestep)
+    attrs.update(extra or {})
+    return attrs
+
+
+def kinetic_energies():
+    """Translational and rotational kinetic energy of the particles (J), from YADE's energy tracker."""
+    return {"Ek_linear": O.energy["kinTrans"], "Ek_rotational": O.energy["kinRot"]}
+
+
+# ---------------------------------------------------------------------------------------------
+# Stop criteria and the run loop
+
+
+class Watchdog:
+    """Stops a run that has gone numerically unstable.
+
+    Above the stability bound YADE does not produce NaN with breakable bonds: bonds act as fuses and
+    fail before any load reaches them while particles fly off. Checked at every record:
+    NaN in the record; kinetic energy above `energy_factor` x the external work done so far (plus a
+    floor so the first records do not trip it); particle speed above `speed_factor` x loading speed.
+    """
+
+    def __init__(self, loading_speed, energy_factor=10.0, speed_factor=1000.0, energy_floor=0.0):
+        self.loading_speed = loading_speed
+        self.energy_factor = energy_factor
+        self.speed_factor = speed_factor
+        self.energy_floor = energy_floor
+
+    def check(self, state):
+        """`state` is a record row with Ek_linear, Ek_rotational and W_external; returns a reason or None."""
+        if any(isinstance(v, float) and not math.isfinite(v) for v in state.values()):
+            return "unstable: NaN in the record"
+        kinetic = state["Ek_linear"] + state["Ek_rotational"]
+        work = state["W_external"]
+        if kinetic > self.energy_factor * abs(work) + self.energy_floor:
+            return (f"unstable: kinetic energy {kinetic:.3e} J above {self.energy_factor} x "
+                    f"the external work {work:.3e} J")
+        vmax = max((b.state.vel.norm() for b in O.bodies if b.dynamic), default=0.0)
+        if vmax > self.speed_factor * self.loading_speed:
+            return (f"unstable: particle speed {vmax:.3e} m/s above {self.speed_factor} x "
+                    f"the loading speed {self.loading_speed:.3e} m/s")
+        return None
+
+
+class PeakDrop:
+    """Failure: after the peak, the monitored value has fallen below `fraction` of the peak."""
+
+    def __init__(self, fraction, min_peak=0.0):
+        self.fraction = fraction
+        self.min_peak = min_peak
+        self.peak = 0.0
+
+    def check(self, value):
+        self.peak = max(self.peak, value)
+        if self.peak > self.min_peak and value < self.fraction * self.peak:
+            return f"failure: value fell to {value / self.peak:.2f} of its peak (< {self.fraction})"
+        return None
+
+
+def install_signal_handlers():
+    """SIGTERM/SIGINT (Slurm preemption, Ctrl-C) end YADE without writing a record."""
+    def handler(signum, _frame):
+        log(f"signal {signum}: stopping without writing a record")
+        os._exit(128 + signum)
+    signal.signal(signal.SIGTERM, handler)
+    signal.signal(signal.SIGINT, handler)
+
+
+def run_until(record_every, sample, stops, max_steps, progress_every=10):
+    """Advance in chunks of `record_every` steps, calling `sample()` after each chunk.
+
+    `sample()` records one row and returns a dict for the stop checks; `stops` is a list of callables
+    taking that dict and returning a reason string or None. Returns (stop_reason, steps).
+    """
+    n = 0
+    reason = None
+    while reason is None:
+        O.run(record_every, True)
+        state = sample()
+        n += 1
+        for stop in stops:
+            reason = stop(state)
+            if reason:
+                break
+        if reason is None and O.iter >= max_steps:
+            reason = f"step cap {max_steps}"
+        if n % progress_every == 0 or reason:
+            log("step {} t={:.3e}s {}".format(
+                O.iter, O.time, " ".join(f"{k}={v:.4g}" for k, v in state.items() if isinstance(v, float))))
+    return reason, O.iter
+
+
+def add_python_engine(name, obj, method, every):
+    """Run `obj.method()` every `every` steps from YADE's engine loop (PyRunner sees __main__ only)."""
+    import __main__
+    setattr(__main__, name, obj)
+    O.engines = O.engines + [PyRunner(iterPeriod=every, command=f"{name}.{method}()", label=name + "_runner")]
+
+
+class VelocityRamp:
+    """Wall velocities ramped linearly from 0 to full over `ramp_time`, then held (as the study did)."""
+
+    def __init__(self, walls_and_velocities, ramp_time):
+        self.walls = walls_and_velocities
+        self.ramp_time = ramp_time
+
+    def apply(self):
+        factor = min(1.0, O.time / self.ramp_time) if self.ramp_time > 0 else 1.0
+        for wall, velocity in self.walls:
+            O.bodies[wall].state.vel = Vector3(*velocity) * factor
+        if factor >= 1.0:  # full speed reached: the engine is no longer needed
+            for e in O.engines:
+                if getattr(e, "label", "") == "ramp_runner":
+                    e.dead = True

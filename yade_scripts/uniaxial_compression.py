@@ -1,0 +1,138 @@
+"""Uniaxial compression of a bonded cylinder between two platens (study Section 4.2, Tables 1-7).
+
+    yade -n -j1 -x yade_scripts/uniaxial_compression.py --packing P.h5 --params RUN.json --out R.h5
+
+Both platens move towards each other at v = velocity_over_c * sqrt(E/rho), ramped over
+`ramp_transits` P-wave transits of the sample. No gravity (a laboratory test). The run stops at
+failure (stress below `stop_drop_fraction` of its peak, after the peak), at `strain_cap`, or when the
+watchdog sees a numerical blow-up.
+"""
+import math
+import os
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
+import dem  # noqa: E402
+
+
+args, p = dem.parse_args(extra=["packing"])
+dem.install_signal_handlers()
+wall_start = time.time()
+centres, radii, packing = dem.load_packing(args.packing)
+radius = packing["dims"][0]
+# Platens just touching the outermost spheres: the packing's own walls overlapped them slightly,
+# and that overlap at the bond modulus would pre-stress the sample.
+z_low, z_high = (centres[:, 2] - radii).min(), (centres[:, 2] + radii).max()
+height = z_high - z_low
+E, nu, rho = p["young_Pa"], p["poisson"], p["density"]
+timestep = dem.choose_time_step(rho, E, radii.min(), radii.max(), p["dt_fraction"], p["allow_dt_above_bound"])
+O.dt = timestep["dt"]
+
+# --- scene: bonded spheres between two frictionless platens --------------------------------------
+bonded = O.materials.append(dem.cohesive_material(E, nu, rho, p["friction"]))
+walls = O.materials.append(dem.wall_material(E))
+for c, r in zip(centres, radii):
+    O.bodies.append(utils.sphere(tuple(c), float(r), material=bonded))
+bottom = O.bodies.append(utils.wall((0, 0, z_low), axis=2, sense=1, material=walls))
+top = O.bodies.append(utils.wall((0, 0, z_high), axis=2, sense=-1, material=walls))
+O.engines = dem.cohesive_engines(p["bond_detection_factor"], p["damping"],
+                                 extra_bound=[Bo1_Wall_Aabb()], extra_geom=[Ig2_Wall_Sphere_ScGeom()])
+O.trackEnergy = True
+bonds_initial = dem.bond_packing(E, nu, p["cohesion_Pa"], p["tan_angle"], p["criterion"])
+book = dem.BondBook(E, nu, p["cohesion_Pa"], p["tan_angle"], p["friction"], p["criterion"])
+if p["criterion"] == "eq17":
+    dem.add_python_engine("bond_book", book, "check_eq17", p["eq17_every"])
+
+wave_speed = math.sqrt(E / rho)
+speed = p["velocity_over_c"] * wave_speed
+transit = height / wave_speed
+ramp = dem.VelocityRamp([(bottom, (0, 0, speed)), (top, (0, 0, -speed))], p["ramp_transits"] * transit)
+dem.add_python_engine("ramp", ramp, "apply", 10)
+ramp.apply()
+
+# --- what is measured -----------------------------------------------------------------------------
+area = math.pi * radius ** 2
+rmax = radii.max()
+z0 = {b.id: b.state.pos[2] for b in O.bodies if b.id < len(radii)}
+lower_gauge = [i for i, z in z0.items() if abs(z - z_low - height / 4) < rmax]
+upper_gauge = [i for i, z in z0.items() if abs(z - z_low - 3 * height / 4) < rmax]
+mantle = [i for i, z in z0.items() if height / 4 < z - z_low < 3 * height / 4
+          and math.hypot(*centres[i][:2]) > radius - 2 * rmax]
+mantle_rho0 = {i: math.hypot(*centres[i][:2]) for i in mantle}
+
+
+def radial(i):
+    pos = O.bodies[i].state.pos
+    return math.hypot(pos[0], pos[1])
+
+
+def mean_z(ids):
+    return sum(O.bodies[i].state.pos[2] for i in ids) / len(ids)
+
+
+gauge0 = mean_z(upper_gauge) - mean_z(lower_gauge)
+record = dem.Record(["step", "time", "strain_axial", "strain_axial_gauge", "strain_diametral", "stress_axial",
+                     "bonds_intact", "E_normal", "E_shear", "E_bending", "E_twisting", "E_contacts", "Ek_linear",
+                     "Ek_rotational", "W_external", "E_damping", "E_friction"])
+work = {"W": 0.0, "f": {bottom: O.forces.f(bottom), top: O.forces.f(top)},
+        "x": {bottom: O.bodies[bottom].state.pos, top: O.bodies[top].state.pos}}
+
+
+def sample():
+    for w in (bottom, top):  # work of the platens on the sample, trapezoidal between samples
+        f, x = O.forces.f(w), O.bodies[w].state.pos
+        work["W"] -= 0.5 * (f + work["f"][w]).dot(x - work["x"][w])
+        work["f"][w], work["x"][w] = f, x
+    gap = O.bodies[top].state.pos[2] - O.bodies[bottom].state.pos[2]
+    row = {
+        "step": O.iter, "time": O.time,
+        "strain_axial": 1.0 - gap / height,
+        "strain_axial_gauge": 1.0 - (mean_z(upper_gauge) - mean_z(lower_gauge)) / gauge0,
+        "strain_diametral": sum(radial(i) / r0 for i, r0 in mantle_rho0.items()) / len(mantle_rho0) - 1.0,
+        "stress_axial": 0.5 * (O.forces.f(top)[2] - O.forces.f(bottom)[2]) / area,
+        "W_external": work["W"],
+        "E_damping": O.energy["nonviscDamp"] if "nonviscDamp" in O.energy.keys() else 0.0,
+        "E_friction": O.energy["shearDissip"] if "shearDissip" in O.energy.keys() else 0.0,
+    }
+    row.update(book.update())
+    row.update(dem.kinetic_energies())
+    record.add(**row)
+    return row
+
+
+strength = dem.PeakDrop(p["stop_drop_fraction"])
+watchdog = dem.Watchdog(speed, energy_floor=0.5 * E * area * height * 1e-12)
+ramp_strain = 2 * speed * p["ramp_transits"] * transit / height
+stops = [
+    watchdog.check,
+    lambda s: strength.check(s["stress_axial"]) if s["strain_axial"] > ramp_strain else None,
+    lambda s: f"strain cap {p['strain_cap']}" if s["strain_axial"] >= p["strain_cap"] else None,
+]
+dem.log(f"uniaxial compression: {len(radii)} particles, {bonds_initial} bonds, dt={O.dt:.3e}s "
+        f"(fraction {p['dt_fraction']} of min(Eq.21 {timestep['dt_bound_eq21']:.3e}, "
+        f"P-wave {timestep['dt_bound_pwave']:.3e})), v={speed:.3e} m/s (v/c={p['velocity_over_c']})")
+reason, steps = dem.run_until(p["record_every"], sample, stops, p["max_steps"])
+status = "unstable" if reason.startswith("unstable") else "ok"
+peak_index = max(range(len(record.rows)), key=lambda k: record.rows[k][record.columns.index("stress_axial")])
+peak_time = record.rows[peak_index][record.columns.index("time")]
+record.write(args.out, dem.provenance(p, timestep, {
+    "scene": "uniaxial_compression",
+    "status": status,
+    "stop_reason": reason,
+    "steps": steps,
+    "wall_seconds": time.time() - wall_start,
+    "particles": len(radii),
+    "bonds_initial": bonds_initial,
+    "packing_file": os.path.abspath(args.packing),
+    "packing": packing,
+    "sample_radius": radius,
+    "sample_height": height,
+    "wave_speed": wave_speed,
+    "platen_speed": speed,
+    "velocity_over_c": p["velocity_over_c"],
+    "wave_transit_time": transit,
+    "wave_transits_to_peak": peak_time / transit,
+    "ramp_time": p["ramp_transits"] * transit,
+}))
+dem.log(f"done: {reason}; {steps} steps; record {args.out}")
