@@ -12,7 +12,8 @@ Method: the count N is the number of spheres with radii uniform (by number) in [
 TARGET_SOLID_FRACTION of the container. A loose random cloud of N such spheres (scaled down to a solid
 fraction of 0.25, seeded) is grown by a common factor while the pressure on the flat walls stays below
 PRESSURE_TARGET (relative to the packing modulus, about the mean overlap over radius); a pack that
-keeps its pressure through RELAX_STEPS steps without growth is jammed and is written. The final radii are the requested ones times a common factor close to 1 (the solid fraction
+keeps its pressure through RELAX_STEPS steps without growth is jammed. All radii are then shrunk by
+the common factor that removes every overlap (see overlap_free_factor) and the pack is written. The final radii are the requested ones times a common factor close to 1 (the solid fraction
 actually reached over the target, to the power 1/3). Deterministic for a seed on one machine (one thread).
 
 Shapes: `cylinder` (dims = radius, height; axis z; a Brazilian disc is a short cylinder) and
@@ -122,6 +123,23 @@ def wall_pressure(walls, wall_area):
     return sum(O.forces.f(w).norm() for w in walls) / wall_area / PACK_YOUNG
 
 
+def overlap_free_factor(centres, radii):
+    """Common radius factor that removes every sphere-sphere overlap of the jammed pack.
+
+    Bonds are later made stress-free at their initial distance; a pair that still overlapped would,
+    after its bond breaks in tension, be pushed apart by a fresh frictional contact at the full
+    overlap and inject energy the loading never supplied. After this shrink (about 0.5 %, the jammed
+    overlaps) the former contacts are small gaps, bridged by the bonding's detection factor.
+    """
+    factor = 1.0
+    for i in O.interactions:
+        a, b = O.bodies[i.id1], O.bodies[i.id2]
+        if isinstance(a.shape, Sphere) and isinstance(b.shape, Sphere):
+            distance = (a.state.pos - b.state.pos).norm()
+            factor = min(factor, distance / (a.shape.radius + b.shape.radius))
+    return factor * (1.0 - 1e-9)
+
+
 def coordination(ids):
     """Mean number of touching sphere neighbours per sphere."""
     contacts = sum(1 for i in O.interactions
@@ -169,6 +187,9 @@ def main():
 
     centres = np.array([O.bodies[k].state.pos for k in ids])
     radii = np.array([O.bodies[k].shape.radius for k in ids])
+    coordination_jammed = coordination(ids)
+    shrink = overlap_free_factor(centres, radii)
+    radii *= shrink
     attrs = {
         "shape": a.shape,
         "dims": json.dumps(a.dims),
@@ -180,7 +201,8 @@ def main():
         "rmax": float(radii.max()),
         "rmean": float(radii.mean()),
         "solid_fraction": float(np.sum(4.0 / 3.0 * math.pi * radii ** 3) / volume),
-        "coordination_number": coordination(ids),
+        "coordination_number": coordination_jammed,
+        "shrink_factor": shrink,
         "final_wall_pressure_over_modulus": wall_pressure(walls, wall_area),
         "steps": O.iter,
         "wall_seconds": time.time() - t0,

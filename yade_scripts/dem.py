@@ -326,20 +326,57 @@ def choose_time_step(density, E, rmin, rmax, fraction, allow_above_bound=False):
     }
 
 
-def stiffness_time_step():
-    """YADE's GlobalStiffnessTimeStepper estimate from the actual contact stiffnesses (a check)."""
-    stepper = GlobalStiffnessTimeStepper(timestepSafetyCoefficient=1.0, defaultDt=O.dt)
-    stepper.computeTimeStep = True  # noqa: attribute exists on the engine
-    saved = O.engines
-    dt_saved = O.dt
-    O.engines = saved[:-1] + [stepper] + saved[-1:]
-    stepper.dead = False
-    O.dt = 1e-30
-    O.step()
-    estimate = O.dt
-    O.engines = saved
-    O.dt = dt_saved
-    return estimate
+def network_time_step():
+    """Critical time step of the bonded network as built (call after `bond_packing`).
+
+    Central differences are stable for dt < 2/omega_max. omega_max^2 is bounded (Gershgorin) by
+    max_i sum_j k_ij (1/m_i + 1/sqrt(m_i m_j)) for translations (k = kn, the stiffest mode) and by the
+    same sum with k = max(kr, ktw) + ks r_i^2 and the moments of inertia for rotations. This bound
+    sees the beam stiffnesses actually imposed, which Eq. 21 and the P-wave estimate do not: the beam
+    kn = E pi Rb / 2 is about 1.6 x YADE's own contact stiffness, and a particle has many bonds.
+    """
+    rows_t, rows_r = {}, {}
+    mass = {}
+    inertia = {}
+    for b in O.bodies:
+        if b.dynamic:
+            mass[b.id] = b.state.mass
+            inertia[b.id] = b.state.inertia[0]
+    for i in O.interactions:
+        p = i.phys
+        if type(p) is not CohFrictPhys or p.cohesionBroken:
+            continue
+        a, b = i.id1, i.id2
+        if a not in mass or b not in mass:
+            continue
+        ra, rb = O.bodies[a].shape.radius, O.bodies[b].shape.radius
+        for me, other, r in ((a, b, ra), (b, a, rb)):
+            rows_t[me] = rows_t.get(me, 0.0) + p.kn * (1.0 / mass[me] + 1.0 / math.sqrt(mass[me] * mass[other]))
+            k_rot = max(p.kr, p.ktw) + p.ks * r * r
+            rows_r[me] = rows_r.get(me, 0.0) + k_rot * (1.0 / inertia[me]
+                                                         + 1.0 / math.sqrt(inertia[me] * inertia[other]))
+    lam = max(list(rows_t.values()) + list(rows_r.values()), default=0.0)
+    return 2.0 / math.sqrt(lam) if lam > 0 else float("inf")
+
+
+def apply_network_bound(timestep, allow_above_bound=False):
+    """Lower dt to `dt_fraction` x the network bound where that is the tightest; record it."""
+    bound = network_time_step()
+    timestep["dt_bound_network"] = bound
+    tightest = min(timestep["dt_bound_eq21"], timestep["dt_bound_pwave"], bound)
+    timestep["dt"] = timestep["dt_fraction"] * tightest
+    timestep["dt_limited_by"] = ("network" if tightest == bound else
+                                 "eq21" if tightest == timestep["dt_bound_eq21"] else "pwave")
+    timestep["dt_rule"] = ("dt = dt_fraction * min(Eq. 21 bound, YADE P-wave estimate, Gershgorin bound of "
+                           "the bonded network); the first two are checked before YADE starts")
+    O.dt = timestep["dt"]
+    return timestep
+
+
+def describe_time_step(t):
+    return (f"dt={t['dt']:.3e}s = {t['dt_fraction']} x {t.get('dt_limited_by', 'min')} bound "
+            f"(Eq.21 {t['dt_bound_eq21']:.3e}, P-wave {t['dt_bound_pwave']:.3e}, "
+            f"network {t.get('dt_bound_network', float('nan')):.3e})")
 
 
 # ---------------------------------------------------------------------------------------------

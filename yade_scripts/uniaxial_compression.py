@@ -40,6 +40,7 @@ O.engines = dem.cohesive_engines(p["bond_detection_factor"], p["damping"],
                                  extra_bound=[Bo1_Wall_Aabb()], extra_geom=[Ig2_Wall_Sphere_ScGeom()])
 O.trackEnergy = True
 bonds_initial = dem.bond_packing(E, nu, p["cohesion_Pa"], p["tan_angle"], p["criterion"])
+timestep = dem.apply_network_bound(timestep)
 book = dem.BondBook(E, nu, p["cohesion_Pa"], p["tan_angle"], p["friction"], p["criterion"])
 if p["criterion"] == "eq17":
     dem.add_python_engine("bond_book", book, "check_eq17", p["eq17_every"])
@@ -109,9 +110,8 @@ stops = [
     lambda s: strength.check(s["stress_axial"]) if s["strain_axial"] > ramp_strain else None,
     lambda s: f"strain cap {p['strain_cap']}" if s["strain_axial"] >= p["strain_cap"] else None,
 ]
-dem.log(f"uniaxial compression: {len(radii)} particles, {bonds_initial} bonds, dt={O.dt:.3e}s "
-        f"(fraction {p['dt_fraction']} of min(Eq.21 {timestep['dt_bound_eq21']:.3e}, "
-        f"P-wave {timestep['dt_bound_pwave']:.3e})), v={speed:.3e} m/s (v/c={p['velocity_over_c']})")
+dem.log(f"uniaxial compression: {len(radii)} particles, {bonds_initial} bonds, " + dem.describe_time_step(timestep)
+        + f", v={speed:.3e} m/s (v/c={p['velocity_over_c']})")
 reason, steps = dem.run_until(p["record_every"], sample, stops, p["max_steps"])
 status = "unstable" if reason.startswith("unstable") else "ok"
 peak_index = max(range(len(record.rows)), key=lambda k: record.rows[k][record.columns.index("stress_axial")])
