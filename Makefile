@@ -13,7 +13,7 @@ CONFIG ?= config/config.yaml
 DEBIAN_PACKAGES := yade python3-h5py python3-numpy python3-venv
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: study test bench tables lint install clean-runs
+.PHONY: study test bench tables estimate lint install clean-runs
 
 install: $(VENV)/.installed .debian-installed
 
@@ -44,6 +44,10 @@ bench: install
 # Rebuild every table and figure from finished records only (no simulation is rerun).
 tables: install
 	$(SNAKEMAKE) --profile profiles/default --configfile $(CONFIG) --cores $(CORES) tables
+
+# Planned jobs, core-hours and memory per rule before a cluster run: make estimate CONFIG=config/paper.yaml
+estimate: install
+	$(VENV)/bin/python -m analysis.estimate_cost --config $(CONFIG)
 
 lint: install
 	$(SNAKEMAKE) --lint --configfile $(CONFIG)

@@ -12,9 +12,15 @@ min_version("9.0")
 configfile: "config/config.yaml"
 
 
+report: "report/workflow.rst"  # `snakemake --report report.html`: tables and figures flagged report() in rules/
+
+
 include: "rules/common.smk"
 include: "rules/packing.smk"
 include: "rules/uniaxial_compression.smk"
+include: "rules/calving.smk"
+include: "rules/brazilian.smk"
+include: "rules/stretching.smk"
 
 
 rule all:

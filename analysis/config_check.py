@@ -82,6 +82,15 @@ def validate_config(config, schema_path, basedir="."):
         if packing is not None and packing not in (config.get("packings") or {}):
             problems.append(f"config key '{scene}.packing': {packing!r} is not one of the packings "
                             f"{sorted(config.get('packings') or {})}")
+    # Brazilian test: every disc named in brazilian.packings is a cylinder packing (axis z = disc axis).
+    for k, name in enumerate((config.get("brazilian") or {}).get("packings") or []):
+        spec = (config.get("packings") or {}).get(name)
+        if spec is None:
+            problems.append(f"config key 'brazilian.packings[{k}]': {name!r} is not one of the packings "
+                            f"{sorted(config.get('packings') or {})}")
+        elif spec.get("shape") != "cylinder":
+            problems.append(f"config key 'brazilian.packings[{k}]': {name!r} has shape {spec.get('shape')!r}; "
+                            "allowed is 'cylinder' (a disc: [radius, thickness])")
     if not problems and "uniaxial_compression" in config.get("scenes", []):
         try:
             load_parameter_sets(config["uniaxial_compression"], basedir)

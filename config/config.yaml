@@ -4,17 +4,22 @@
 results_dir: results
 reference_dir: reference          # the study's own tables (CSV), copied from the study
 
-scenes: [uniaxial_compression]    # scenes the default target builds
+scenes: [uniaxial_compression, brazilian, calving, stretching]    # scenes the default target builds
 
 yade:
   executable: yade                # Debian's yade 2023.02a
   threads: 1                      # -j1: on 2 cores one thread per run is fastest; runs go in parallel
+  checkpoint_minutes: 0           # save a run's state every N wall-clock minutes and resume from it (0: off; docs/cluster.md)
 
 resources:                        # per rule; Slurm reads runtime (min) and mem_mb from here
   default: {runtime: 30, mem_mb: 1000}
   packing: {runtime: 60, mem_mb: 2000}
   uniaxial_compression_run: {runtime: 60, mem_mb: 2000}
+  brazilian_run: {runtime: 30, mem_mb: 1000}
   tables: {runtime: 10, mem_mb: 2000}
+  calving_settle: {runtime: 20, mem_mb: 1500}
+  calving_run: {runtime: 30, mem_mb: 1500}
+  stretching_run: {runtime: 20, mem_mb: 1000}
 
 packings:
   # The study's cylinder is 0.2 m x 0.1 m with radii 0.3-3 mm (~100k particles). At laptop scale the
@@ -25,6 +30,86 @@ packings:
     dims: [0.025, 0.1]            # radius, height (m)
     radius_range: [1.2e-3, 3.6e-3]
     seed: 1
+  # Brazilian discs (study Section 4.3): the study's disc (radius 5 mm, thickness 5 mm) with every radius
+  # 2.5 x the study's (Rmax 0.5 mm for 0.2 mm), at the study's Rmax/Rmin = 2 to 7.4 (Rmin 0.1, 0.08,
+  # 0.06, 0.04, 0.027 mm x 2.5): 960 to 1,558 particles. One packing per Rmin; name = g + 100 Rmax/Rmin.
+  brazilian_g200: {shape: cylinder, dims: [0.005, 0.005], radius_range: [2.5e-4, 5.0e-4], seed: 1}
+  brazilian_g250: {shape: cylinder, dims: [0.005, 0.005], radius_range: [2.0e-4, 5.0e-4], seed: 1}
+  brazilian_g333: {shape: cylinder, dims: [0.005, 0.005], radius_range: [1.5e-4, 5.0e-4], seed: 1}
+  brazilian_g500: {shape: cylinder, dims: [0.005, 0.005], radius_range: [1.0e-4, 5.0e-4], seed: 1}
+  brazilian_g741: {shape: cylinder, dims: [0.005, 0.005], radius_range: [6.75e-5, 5.0e-4], seed: 1}
+  # Glacier calving (Appendix B): planar slabs (one layer of spheres in the mid-plane of the 2 m deep
+  # model). The study's radii are 0.2-0.8 m (ice) and 0.067-0.267 m (water); here 0.25-0.5 m and
+  # 0.2-0.4 m: about 820 ice and 1,960 water particles. The ice slab is 35 m (main body) + 11 m (the
+  # longest overhang) long; shorter overhangs are cut from it.
+  calving_ice:
+    shape: slab
+    dims: [46.0, 10.0, 2.0]       # lx, ly (height), lz (depth; the spheres sit at z = lz/2)
+    radius_range: [0.25, 0.5]
+    seed: 1
+  calving_water:
+    shape: slab
+    dims: [35.0, 20.0, 2.0]       # the tank, 35 m x 20 m x 2 m; settled under gravity by rule calving_settle
+    radius_range: [0.2, 0.4]
+    seed: 2
+  # Uniaxial stretching (Section 4.4): the study's plate at the study's size, 10 mm x 10 mm x 1 mm,
+  # radii 0.1-0.3 mm. Radii uniform by number give 1,432 particles (the study's GenGeo plate: 3,576).
+  stretching_plate: {shape: box, dims: [0.01, 0.01, 0.001], radius_range: [1.0e-4, 3.0e-4], seed: 1}
+
+stretching:                       # uniaxial stretching, study Section 4.4, Tables 9-12 (docs/stretching.md)
+  packing: stretching_plate
+  models: {A: 500, B: 1000, C: 5000, D: 10000, E: 20000, F: 50000, G: 200000}   # Table 10 normalK
+  run_models: all                 # or a list of model names
+  units:
+    # ESyS-Particle has no units. The study's scenes are in mm and s and it prints stresses in MPa, so
+    # its unit system is mm, N, s (mass unit 1 t): normalK and shearK are N/mm^2 = MPa.
+    modulus_to_Pa: 1.0e+6
+  density_kg_m3: 1.0e+12          # ESyS's default particle density 1 (Table 9 sets none) = 1 t/mm^3: keeps the study's wave speeds
+  shearK: 100.0                   # NRotFrictionPrms shearK (study units), contacts between unbonded particles
+  calibration_velocity: 1.0e-3    # m/s each clamp: the pull that gives macro E (Table 10)
+  velocities: [5.0e-3, 1.0e-2, 5.0e-2]   # m/s each clamp (Table 11)
+  break_distance: 0.5             # NRotBondPrms breakDistance (Fig. 7): broken when d - (R1+R2) > 0.5 (R1+R2)
+  friction: 0.6                   # NRotFrictionPrms dynamicMu
+  viscosity: 1.0                  # LinDampingPrms viscosity (1/s): drag -viscosity m v on every free particle
+  drag_bins: 16                   # radius bins of LinearDragEngine (drag ~ r there, ~ m here): each bin exact, a particle within 8 %
+  bond_detection_factor: 1.05     # pairs closer than 1.05 (R1+R2) are bonded: 3,531 bonds (2.47 per particle; study 2.71)
+  clamp_gap: 0.5                  # clamp layers: particles within 0.5 rmin of the faces y = 0 and y = ly
+  dt_fraction: 0.5                # dt = fraction x min(Eq. 21, P-wave, network bound) ...
+  allow_dt_above_bound: false
+  max_strain_per_step: 4.0e-4     # ... and at most this clamp strain per step (4e-4 and 1e-4 gave the same curves)
+  ramp_time_s: 0.01               # the study's ramp: 1000 steps of 1e-5 s
+  record_strain: 2.0e-3           # strain between records
+  tail_fraction: 0.1              # after the split, run on for 10 % of the split strain (the curves' tails)
+  zero_stress_fraction: 0.02      # split also when the stress stays below 2 % of its peak ...
+  zero_stress_strain: 0.05        # ... over a strain of 0.05
+  strain_cap: 2.0
+  max_steps: 1000000
+  young_fit: [0.3, 0.8]           # macro E: slope of the calibration curve between 30 % and 80 % of its peak
+  classifier: {window: 0.05, main_drop: 0.5, spread: 0.5, pre_peak: 0.2, noise: 0.15}   # analysis/stretching.py
+
+brazilian:                        # Brazilian disc test, study Section 4.3 and Table 8 (docs/brazilian.md)
+  packings: [brazilian_g200, brazilian_g250, brazilian_g333, brazilian_g500, brazilian_g741]   # one run each
+  study_rmax: 2.0e-4              # the study's fixed Rmax (m); tables give each run's Rmin at the study's scale
+  units: {young_to_Pa: 1.0e+6, cohesion_to_Pa: 1.0e+6}   # Table 8 youngsModulus and cohesion read in MPa
+  young: 1.0e+5                   # Table 8 BrittleBeamPrms youngsModulus (MPa)
+  poisson: 0.25                   # Table 8 poissonsRatio
+  cohesion: 1.0e+3                # Table 8 cohesion (MPa)
+  tan_angle: 1.0                  # Table 8 tanAngle
+  friction: 0.4                   # contacts after breakage: Table 8 dynamicMu
+  density: 2260.0                 # kg/m3; not in Table 8: the sandstone-like density of Section 4.2
+  damping: 0.0                    # YADE local damping; the study's viscous 0.002 is negligible (as in compression)
+  plate_young_factor: 10.0        # plate Young's modulus / bond E: the study's normalK/youngsModulus (rigid plates)
+  dt_fraction: 0.5                # dt = fraction x min(Eq. 21, P-wave, bonded-network bound)
+  allow_dt_above_bound: false
+  velocity_over_c: 1.0e-3         # upper plate speed / sqrt(E/rho): about 40 wave transits of D to the peak
+  ramp_transits: 10               # velocity ramp in P-wave transits of the diameter (a short ramp rings)
+  records_per_transit: 5          # records per P-wave transit of the diameter (plate travel 2e-4 D)
+  displacement_cap: 0.1           # stop at this plate travel / D if the disc has not split
+  stop_drop_fraction: 0.2         # split: load below this fraction of its peak, after the ramp
+  bond_detection_factor: 1.05     # pairs closer than 1.05 (R1+R2) are bonded
+  criterion: yade                 # yade: YADE's force criterion (Eq. 18); eq17: the study's Eq. 17 from Python
+  eq17_every: 10                  # steps between Eq. 17 checks when criterion = eq17
+  max_steps: 2000000
 
 uniaxial_compression:
   packing: uniaxial_cylinder
@@ -40,12 +125,78 @@ uniaxial_compression:
   damping: 0.0                    # YADE local damping; the study's viscous 0.002 1/s is negligible in SI (README)
   dt_fraction: 0.5                # dt = fraction x min(Eq. 21, P-wave estimate)
   allow_dt_above_bound: false
-  velocity_over_c: 2.0e-4         # platen speed / P-wave speed sqrt(E/rho), each platen
+  velocity_over_c: 2.0e-4           # upper limit of platen speed / P-wave speed sqrt(E/rho), each platen
+  velocity_per_strength: 0.1      # v/c is at most this x cohesion/E (brittle sets are loaded slower)
   ramp_transits: 5                # velocity ramp length in P-wave transits of the sample height
-  record_every: 200               # steps between records
+  records_per_transit: 2          # records per P-wave transit of the sample height
   strain_cap: 0.05                # the study's total platen travel: 2e6 steps x 5e-6 s x 2 x 0.5 mm/s / 0.2 m
   stop_drop_fraction: 0.3         # failure: stress below this fraction of the peak, after the peak
   bond_detection_factor: 1.05     # pairs closer than 1.05 (R1+R2) are bonded
   criterion: yade                 # yade: YADE's force criterion (Eq. 18); eq17: the study's Eq. 17 from Python
   eq17_every: 10                  # steps between Eq. 17 checks when criterion = eq17
   max_steps: 2000000
+
+calving:
+  # Glacier calving (study Section 5.2-5.3, Table 13, Appendix B); docs/calving.md explains every choice.
+  ice_packing: calving_ice
+  water_packing: calving_water
+  heights_m: [3, 5, 10]           # fall heights: ledge above the settled water surface
+  overhangs_m: [9, 10, 11]        # falling volumes 180, 200, 220 m3 (overhang x 10 m x 2 m)
+  geometry:                       # Appendix B frame (GenGeo blocks and mesh files), m
+    ledge_edge_x: -5.0            # cliff face (mesh "right wall for water") and end of the ledge mesh
+    right_wall_x: 30.0            # plane wall behind the glacier
+    left_wall_x: -40.0            # plane wall at the far end of the tank
+    tank_bottom_y: -20.0          # tank bottom mesh
+  gravity: 9.81                   # m/s2 (the study's scripts apply 9.81 in mm/s2, i.e. g/1000: docs/calving.md)
+  ice:
+    density: 940.0
+    young_Pa: 1.0e+9              # the study's 1e6 x 1000: same E/(rho g L) as the study under g/1000
+    poisson: 0.25
+    cohesion_Pa: 8.0e+5           # the study's 1e3 x 1000 would be 1e6; 8e5 breaks all three overhangs off
+    tan_angle: 1.0
+    friction: 0.4                 # contacts after breakage (the study's dynamicMu)
+  water:
+    density: 1000.0
+    young_Pa: 1.0e+9
+    ks_over_kn: 0.4               # YADE's `poisson` (ks/kn) = 1/(2(1+0.25)), as for the ice
+    friction: 0.4                 # the study's FrictionPrms dynamicMu
+  wall_young_Pa: 1.0e+9           # the study's walls have normalK = youngsModulus
+  damping: 0.0                    # the study's viscous damping 0.002 1/s is negligible; local damping would slow the fall
+  dt_fraction: 0.5
+  allow_dt_above_bound: false
+  bond_detection_factor: 1.05
+  settle:                         # water settling under gravity before the ice is placed (cached rule)
+    damping: 0.3                  # local damping, settling only
+    kinetic_tolerance: 1.0e-7     # at rest: kinetic energy below this x m g H
+    min_time_s: 0.5
+    max_time_s: 10.0
+    check_interval_s: 0.05
+  preload:                        # ice at rest on the ledge, overhang on a temporary support, before release
+    damping: 0.3                  # local damping, preload only
+    kinetic_tolerance: 1.0e-7     # at rest: kinetic energy below this x m_ice g h_ice
+    min_time_s: 0.05
+    max_time_s: 1.0
+  sample_rate_hz: 200.0           # receivers: mean acceleration over each 5 ms interval
+  receivers:
+    water:                        # x (m) and depth below the settled surface (m), Fig. 54 as described in the text
+      - {name: R1, x: -10.0, depth: 0.5}    # surface, below the falling block
+      - {name: R2, x: -22.5, depth: 0.5}    # surface, mid-tank
+      - {name: R3, x: -37.0, depth: 0.5}    # surface, far end
+      - {name: R4, x: -10.0, depth: 18.0}   # below the impact, near the bottom
+      - {name: R5, x: -22.5, depth: 18.0}   # near the bottom, mid-tank
+      - {name: R6, x: -37.0, depth: 18.0}   # bottom left corner
+    ice:                          # x (m) and height above the ledge (m): increasing distance from the fracture at x = -5
+      - {name: R1, x: -3.0, height: 5.0}
+      - {name: R2, x: 3.0, height: 5.0}
+      - {name: R3, x: 11.0, height: 5.0}
+      - {name: R4, x: 21.0, height: 5.0}
+  detach_fraction: 0.95           # broken off: this share of the overhang's particles no longer bonded to the main body
+  after_impact_s: 3.0             # run this long after the block first touches the water
+  detach_timeout_s: 3.0           # give up if the overhang has not broken off by then
+  max_time_s: 12.0
+  max_steps: 1000000
+  speed_cap_factor: 10.0          # watchdog: particle speed above this x free-fall speed from the ice top
+  main_body_margin_m: 2.0         # main-body check uses particles at least this far behind the cliff edge
+  analysis:
+    main_event_fraction: 0.25     # main event: first to last sample with |a| >= this x the receiver's peak
+    onset_threshold_g: 0.1        # onset: first sample after the trigger with |a| >= this x g (every receiver)

@@ -19,13 +19,13 @@ definitions:
     required: [shape, dims, radius_range, seed]
     additionalProperties: false
     properties:
-      shape: {enum: [cylinder, box]}
+      shape: {enum: [cylinder, box, slab]}
       dims:
         type: array
         items: {type: number, exclusiveMinimum: 0}
         minItems: 2
         maxItems: 3
-        description: cylinder [radius, height]; box [lx, ly, lz] (m)
+        description: cylinder [radius, height]; box [lx, ly, lz]; slab [lx, ly, lz] (one layer at z = lz/2) (m)
       radius_range:
         type: array
         items: {type: number, exclusiveMinimum: 0}
@@ -46,6 +46,7 @@ properties:
     properties:
       executable: {type: string}
       threads: {type: integer, minimum: 1, maximum: 256}
+      checkpoint_minutes: {type: number, minimum: 0, description: "wall-clock minutes between checkpoints, 0 = off"}
     additionalProperties: false
   resources:
     type: object
@@ -54,11 +55,112 @@ properties:
   packings:
     type: object
     additionalProperties: {$ref: "#/definitions/packing"}
+  stretching:
+    type: object
+    additionalProperties: false
+    required: [packing, models, run_models, units, density_kg_m3, shearK, calibration_velocity, velocities,
+               break_distance, friction, viscosity, drag_bins, bond_detection_factor, clamp_gap, dt_fraction,
+               allow_dt_above_bound, max_strain_per_step, ramp_time_s, record_strain, tail_fraction,
+               zero_stress_fraction, zero_stress_strain, strain_cap, max_steps, young_fit, classifier]
+    properties:
+      packing: {type: string}
+      models:
+        type: object
+        minProperties: 1
+        description: model name -> NRotBondPrms normalK in the study's units (Table 10)
+        additionalProperties: {type: number, exclusiveMinimum: 0, maximum: 1.0e+9}
+      run_models:
+        oneOf:
+          - {const: all}
+          - {type: array, items: {type: string}, minItems: 1, uniqueItems: true}
+      units:
+        type: object
+        required: [modulus_to_Pa]
+        additionalProperties: false
+        properties:
+          modulus_to_Pa: {type: number, exclusiveMinimum: 0, description: "factor from normalK and shearK to Pa"}
+      density_kg_m3: {type: number, exclusiveMinimum: 0, maximum: 1.0e+15}
+      shearK: {type: number, minimum: 0, maximum: 1.0e+9, description: NRotFrictionPrms shearK, study units}
+      calibration_velocity: {type: number, exclusiveMinimum: 0, maximum: 10, description: m/s each clamp}
+      velocities:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0, maximum: 10, description: m/s each clamp}
+      break_distance: {type: number, exclusiveMinimum: 0, maximum: 10}
+      friction: {type: number, minimum: 0, maximum: 10}
+      viscosity: {type: number, minimum: 0, maximum: 1.0e+6, description: "1/s, drag force -viscosity m v"}
+      drag_bins: {type: integer, minimum: 1, maximum: 1000}
+      bond_detection_factor: {type: number, minimum: 1, maximum: 1.5}
+      clamp_gap: {type: number, exclusiveMinimum: 0, maximum: 10, description: "clamp layer: gap to the face < clamp_gap x rmin"}
+      dt_fraction: {type: number, exclusiveMinimum: 0, maximum: 1}
+      allow_dt_above_bound: {type: boolean}
+      max_strain_per_step: {type: number, exclusiveMinimum: 0, maximum: 0.01}
+      ramp_time_s: {type: number, minimum: 0, maximum: 100}
+      record_strain: {type: number, exclusiveMinimum: 0, maximum: 0.1}
+      tail_fraction: {type: number, minimum: 0, maximum: 10}
+      zero_stress_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      zero_stress_strain: {type: number, exclusiveMinimum: 0, maximum: 10}
+      strain_cap: {type: number, exclusiveMinimum: 0, maximum: 100}
+      max_steps: {type: integer, minimum: 1}
+      young_fit:
+        type: array
+        items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+        minItems: 2
+        maxItems: 2
+        description: "[low, high] fractions of the peak stress between which the calibration curve is fitted"
+      classifier:
+        type: object
+        additionalProperties: false
+        required: [window, main_drop, spread, pre_peak, noise]
+        properties:
+          window: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+          main_drop: {type: number, exclusiveMinimum: 0, maximum: 1}
+          spread: {type: number, exclusiveMinimum: 0, maximum: 1}
+          pre_peak: {type: number, exclusiveMinimum: 0, maximum: 1}
+          noise: {type: number, exclusiveMinimum: 0, maximum: 10}
+  brazilian:
+    type: object
+    additionalProperties: false
+    required: [packings, study_rmax, units, young, poisson, cohesion, tan_angle, friction, density, damping,
+               plate_young_factor, dt_fraction, allow_dt_above_bound, velocity_over_c, ramp_transits,
+               records_per_transit, displacement_cap, stop_drop_fraction, bond_detection_factor, criterion,
+               eq17_every, max_steps]
+    properties:
+      packings: {type: array, items: {type: string}, minItems: 1, uniqueItems: true,
+                 description: "names under packings: (cylinders), one run each"}
+      study_rmax: {type: number, exclusiveMinimum: 0, maximum: 1, description: "the study's Rmax (m)"}
+      units:
+        type: object
+        required: [young_to_Pa, cohesion_to_Pa]
+        additionalProperties: false
+        properties:
+          young_to_Pa: {$ref: "#/definitions/positive"}
+          cohesion_to_Pa: {$ref: "#/definitions/positive"}
+      young: {type: number, exclusiveMinimum: 0, description: "bond Young's modulus in units.young_to_Pa"}
+      poisson: {type: number, exclusiveMinimum: -1, maximum: 0.5}
+      cohesion: {type: number, exclusiveMinimum: 0, description: "bond cohesion in units.cohesion_to_Pa"}
+      tan_angle: {type: number, minimum: 0, maximum: 10}
+      friction: {type: number, minimum: 0, maximum: 10}
+      density: {type: number, exclusiveMinimum: 0, maximum: 100000}
+      damping: {type: number, minimum: 0, exclusiveMaximum: 1}
+      plate_young_factor: {type: number, exclusiveMinimum: 0, maximum: 1000}
+      dt_fraction: {type: number, exclusiveMinimum: 0, maximum: 1}
+      allow_dt_above_bound: {type: boolean}
+      velocity_over_c: {type: number, exclusiveMinimum: 0, maximum: 0.1}
+      ramp_transits: {type: number, minimum: 0, maximum: 1000}
+      records_per_transit: {type: number, exclusiveMinimum: 0, maximum: 1000}
+      displacement_cap: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "plate travel / D"}
+      stop_drop_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      bond_detection_factor: {type: number, minimum: 1, maximum: 1.5}
+      criterion: {enum: [yade, eq17]}
+      eq17_every: {type: integer, minimum: 1}
+      max_steps: {type: integer, minimum: 1}
   uniaxial_compression:
     type: object
     additionalProperties: false
     required: [packing, parameter_sets, sets, units, friction, damping, dt_fraction, allow_dt_above_bound,
-               velocity_over_c, ramp_transits, record_every, strain_cap, stop_drop_fraction,
+               velocity_over_c, velocity_per_strength, ramp_transits, records_per_transit, strain_cap, stop_drop_fraction,
                bond_detection_factor, criterion, eq17_every, max_steps]
     properties:
       packing: {type: string}
@@ -79,11 +181,128 @@ properties:
       dt_fraction: {type: number, exclusiveMinimum: 0, maximum: 1}
       allow_dt_above_bound: {type: boolean}
       velocity_over_c: {type: number, exclusiveMinimum: 0, maximum: 0.1}
+      velocity_per_strength: {type: number, exclusiveMinimum: 0, maximum: 100}
       ramp_transits: {type: number, minimum: 0}
-      record_every: {type: integer, minimum: 1}
+      records_per_transit: {type: number, exclusiveMinimum: 0, maximum: 1000}
       strain_cap: {type: number, exclusiveMinimum: 0, maximum: 0.5}
       stop_drop_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
       bond_detection_factor: {type: number, minimum: 1, maximum: 1.5}
       criterion: {enum: [yade, eq17]}
       eq17_every: {type: integer, minimum: 1}
       max_steps: {type: integer, minimum: 1}
+  calving:
+    type: object
+    additionalProperties: false
+    required: [ice_packing, water_packing, heights_m, overhangs_m, geometry, gravity, ice, water, wall_young_Pa,
+               damping, dt_fraction, allow_dt_above_bound, bond_detection_factor, settle, preload, sample_rate_hz, receivers,
+               detach_fraction, after_impact_s, detach_timeout_s, max_time_s, max_steps, speed_cap_factor,
+               main_body_margin_m, analysis]
+    properties:
+      ice_packing: {type: string, description: key of packings (shape slab)}
+      water_packing: {type: string, description: key of packings (shape slab)}
+      heights_m:
+        type: array
+        items: {type: number, exclusiveMinimum: 0, maximum: 100}
+        minItems: 1
+        uniqueItems: true
+      overhangs_m:
+        type: array
+        items: {type: number, exclusiveMinimum: 0, maximum: 100}
+        minItems: 1
+        uniqueItems: true
+      geometry:
+        type: object
+        additionalProperties: false
+        required: [ledge_edge_x, right_wall_x, left_wall_x, tank_bottom_y]
+        properties:
+          ledge_edge_x: {type: number, minimum: -1000, maximum: 1000}
+          right_wall_x: {type: number, minimum: -1000, maximum: 1000}
+          left_wall_x: {type: number, minimum: -1000, maximum: 1000}
+          tank_bottom_y: {type: number, minimum: -1000, maximum: 0}
+      gravity: {type: number, exclusiveMinimum: 0, maximum: 100}
+      ice:
+        type: object
+        additionalProperties: false
+        required: [density, young_Pa, poisson, cohesion_Pa, tan_angle, friction]
+        properties:
+          density: {type: number, minimum: 100, maximum: 10000}
+          young_Pa: {type: number, minimum: 1.0e+3, maximum: 1.0e+12}
+          poisson: {type: number, exclusiveMinimum: -1, maximum: 0.5}
+          cohesion_Pa: {type: number, exclusiveMinimum: 0, maximum: 1.0e+10}
+          tan_angle: {type: number, minimum: 0, maximum: 10}
+          friction: {type: number, minimum: 0, maximum: 10}
+      water:
+        type: object
+        additionalProperties: false
+        required: [density, young_Pa, ks_over_kn, friction]
+        properties:
+          density: {type: number, minimum: 100, maximum: 10000}
+          young_Pa: {type: number, minimum: 1.0e+3, maximum: 1.0e+12}
+          ks_over_kn: {type: number, minimum: 0, maximum: 1}
+          friction: {type: number, minimum: 0, maximum: 10}
+      wall_young_Pa: {type: number, minimum: 1.0e+3, maximum: 1.0e+12}
+      damping: {type: number, minimum: 0, exclusiveMaximum: 1}
+      dt_fraction: {type: number, exclusiveMinimum: 0, maximum: 1}
+      allow_dt_above_bound: {type: boolean}
+      bond_detection_factor: {type: number, minimum: 1, maximum: 1.5}
+      settle:
+        type: object
+        additionalProperties: false
+        required: [damping, kinetic_tolerance, min_time_s, max_time_s, check_interval_s]
+        properties:
+          damping: {type: number, minimum: 0, exclusiveMaximum: 1}
+          kinetic_tolerance: {type: number, exclusiveMinimum: 0, maximum: 0.01}
+          min_time_s: {type: number, minimum: 0, maximum: 100}
+          max_time_s: {type: number, exclusiveMinimum: 0, maximum: 1000}
+          check_interval_s: {type: number, exclusiveMinimum: 0, maximum: 10}
+      preload:
+        type: object
+        additionalProperties: false
+        required: [damping, kinetic_tolerance, min_time_s, max_time_s]
+        properties:
+          damping: {type: number, minimum: 0, exclusiveMaximum: 1}
+          kinetic_tolerance: {type: number, exclusiveMinimum: 0, maximum: 0.01}
+          min_time_s: {type: number, minimum: 0, maximum: 100}
+          max_time_s: {type: number, exclusiveMinimum: 0, maximum: 1000}
+      sample_rate_hz: {type: number, minimum: 1, maximum: 100000, description: receiver sampling rate (Hz)}
+      receivers:
+        type: object
+        additionalProperties: false
+        required: [water, ice]
+        properties:
+          water:
+            type: array
+            minItems: 1
+            items:
+              type: object
+              additionalProperties: false
+              required: [name, x, depth]
+              properties:
+                name: {type: string}
+                x: {type: number, minimum: -1000, maximum: 1000}
+                depth: {type: number, minimum: 0, maximum: 1000, description: below the settled surface (m)}
+          ice:
+            type: array
+            minItems: 1
+            items:
+              type: object
+              additionalProperties: false
+              required: [name, x, height]
+              properties:
+                name: {type: string}
+                x: {type: number, minimum: -1000, maximum: 1000}
+                height: {type: number, minimum: 0, maximum: 1000, description: above the ledge (m)}
+      detach_fraction: {type: number, exclusiveMinimum: 0, maximum: 1}
+      after_impact_s: {type: number, exclusiveMinimum: 0, maximum: 1000}
+      detach_timeout_s: {type: number, exclusiveMinimum: 0, maximum: 1000}
+      max_time_s: {type: number, exclusiveMinimum: 0, maximum: 10000}
+      max_steps: {type: integer, minimum: 1}
+      speed_cap_factor: {type: number, minimum: 1, maximum: 1000}
+      main_body_margin_m: {type: number, minimum: 0, maximum: 100}
+      analysis:
+        type: object
+        additionalProperties: false
+        required: [main_event_fraction, onset_threshold_g]
+        properties:
+          main_event_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+          onset_threshold_g: {type: number, exclusiveMinimum: 0, maximum: 1000, description: "|a| / g that marks an onset"}

@@ -8,22 +8,51 @@ packings:
     dims: [0.01, 0.04]
     radius_range: [1.0e-3, 2.0e-3]
     seed: 7
+  # Brazilian: two tiny discs (radius 2.5 mm, thickness 2.5 mm; Rmax 0.5 mm as in config.yaml) at
+  # Rmax/Rmin = 2 and 3.33: 120 and 159 particles, a few CPU seconds each.
+  brazilian_g200: {shape: cylinder, dims: [0.0025, 0.0025], radius_range: [2.5e-4, 5.0e-4], seed: 1}
+  brazilian_g333: {shape: cylinder, dims: [0.0025, 0.0025], radius_range: [1.5e-4, 5.0e-4], seed: 1}
+  # Calving: the default scene scaled by 1/5 (ice 9.2 m x 2 m, tank 7 m x 4 m), radii 0.1-0.2 m:
+  # about 200 ice and 310 water particles.
+  calving_ice: {shape: slab, dims: [9.2, 2.0, 2.0], radius_range: [0.1, 0.2], seed: 1}
+  calving_water: {shape: slab, dims: [7.0, 4.0, 2.0], radius_range: [0.1, 0.2], seed: 2}
+  # Stretching: a 4 mm x 4 mm x 1 mm plate of 0.15-0.3 mm spheres (about 180 particles).
+  stretching_plate: {shape: box, dims: [0.004, 0.004, 0.001], radius_range: [1.5e-4, 3.0e-4], seed: 1}
 
-uniaxial_compression:
-  packing: uniaxial_cylinder
-  parameter_sets: config/uniaxial_parameter_sets.csv
-  sets: [d2260_t07, d2260_t13]
-  units: {young_to_Pa: 1.0e+6, cohesion_to_Pa: 1.0e+6}
-  friction: 0.4
-  damping: 0.0
-  dt_fraction: 0.5
-  allow_dt_above_bound: false
-  velocity_over_c: 4.0e-4
-  ramp_transits: 5
-  record_every: 50
-  strain_cap: 0.05
-  stop_drop_fraction: 0.3
-  bond_detection_factor: 1.05
-  criterion: yade
-  eq17_every: 10
+brazilian:                        # only what differs from config.yaml
+  packings: [brazilian_g200, brazilian_g333]
+
+uniaxial_compression:             # only what differs from config.yaml
+  sets: [d2260_t07, d2260_t13]    # one moderately brittle and one very brittle set, both break
   max_steps: 200000
+
+calving:                          # only what differs from config.yaml: the scene scaled by 1/5, one scenario
+  heights_m: [1]
+  overhangs_m: [2]
+  geometry: {ledge_edge_x: -1.0, right_wall_x: 6.0, left_wall_x: -8.0, tank_bottom_y: -4.0}
+  ice: {young_Pa: 2.0e+8, cohesion_Pa: 1.6e+5}   # E and C scale with the length (same E/(rho g L), C/(rho g L))
+  water: {young_Pa: 2.0e+8}
+  wall_young_Pa: 2.0e+8
+  settle: {max_time_s: 4.0}
+  preload: {max_time_s: 0.5}
+  receivers:
+    water:
+      - {name: R1, x: -2.0, depth: 0.1}
+      - {name: R2, x: -4.5, depth: 0.1}
+      - {name: R3, x: -7.4, depth: 0.1}
+      - {name: R4, x: -2.0, depth: 3.6}
+      - {name: R5, x: -4.5, depth: 3.6}
+      - {name: R6, x: -7.4, depth: 3.6}
+    ice:
+      - {name: R1, x: -0.6, height: 1.0}
+      - {name: R2, x: 0.6, height: 1.0}
+      - {name: R3, x: 2.2, height: 1.0}
+      - {name: R4, x: 4.2, height: 1.0}
+  after_impact_s: 0.6
+  detach_timeout_s: 1.5
+  max_time_s: 3.0
+  main_body_margin_m: 0.4
+
+stretching:                       # only what differs from config.yaml: the weakest and the stiffest model
+  run_models: [A, G]
+  velocities: [5.0e-2]

@@ -17,7 +17,8 @@ the common factor that removes every overlap (see overlap_free_factor) and the p
 actually reached over the target, to the power 1/3). Deterministic for a seed on one machine (one thread).
 
 Shapes: `cylinder` (dims = radius, height; axis z; a Brazilian disc is a short cylinder) and
-`box` (dims = lx, ly, lz). Radii, count, solid fraction, coordination number and
+`box` (dims = lx, ly, lz) and `slab` (dims = lx, ly, lz: one layer of spheres in the mid-plane
+z = lz/2 filling an area lx x ly, motion in the x-y plane only, for planar scenes). Radii, count, solid fraction, coordination number and
 cost are written in the file's attributes.
 """
 import argparse
@@ -37,12 +38,13 @@ GROWTH_PER_CHECK = 1.004   # radius factor per check while the pack is loose
 CHECK_EVERY = 20           # steps between growth checks
 RELAX_STEPS = 1000         # steps without growth that a jammed pack must keep its pressure through
 TARGET_SOLID_FRACTION = 0.6  # sets the count; random close packing of frictionless polydisperse spheres
+PLANAR_TARGET_FRACTION = 0.82  # the same for discs (shape slab): random close packing in 2D
 PACK_YOUNG = 1e7           # packing-only material: frictionless, its stiffness only sets the overlap scale
 
 
 def parse():
     p = argparse.ArgumentParser()
-    p.add_argument("--shape", choices=["cylinder", "box"], required=True)
+    p.add_argument("--shape", choices=["cylinder", "box", "slab"], required=True)
     p.add_argument("--dims", type=float, nargs="+", required=True)
     p.add_argument("--radius-range", type=float, nargs=2, required=True, metavar=("RMIN", "RMAX"))
     p.add_argument("--seed", type=int, required=True)
@@ -69,6 +71,20 @@ def container(shape, dims):
         volume = math.pi * radius ** 2 * height
         lo, hi = (-radius, -radius, 0.0), (radius, radius, height)
         inside = lambda c, r: math.hypot(c[0], c[1]) < radius - r and r < c[2] < height - r  # noqa: E731
+    elif shape == "slab":
+        # Planar (2D-like) scenes: one layer of spheres, centres in the mid-plane z = lz/2, grown with
+        # z translation and x, y rotations blocked; walls in x and y only. `volume` is the area lx*ly.
+        lx, ly, lz = dims
+        walls = []
+        for axis, extent in ((0, lx), (1, ly)):
+            pos1 = [0.0, 0.0, 0.0]
+            pos1[axis] = extent
+            walls.append(O.bodies.append(utils.wall((0.0, 0.0, 0.0), axis=axis, sense=1, material="pack")))
+            walls.append(O.bodies.append(utils.wall(tuple(pos1), axis=axis, sense=-1, material="pack")))
+        wall_area = 2 * (lx + ly) * lz
+        volume = lx * ly
+        lo, hi = (0.0, 0.0, lz / 2), (lx, ly, lz / 2)
+        inside = lambda c, r: r < c[0] < lx - r and r < c[1] < ly - r  # noqa: E731
     else:
         lx, ly, lz = dims
         walls = []
@@ -85,32 +101,49 @@ def container(shape, dims):
     return volume, lo, hi, inside, walls, wall_area
 
 
-def target_count(volume, rmin, rmax):
+def target_count(volume, rmin, rmax, planar=False):
     """Spheres with radii uniform in [rmin, rmax] that fill TARGET_SOLID_FRACTION of `volume`."""
+    if planar:  # slab: discs filling PLANAR_TARGET_FRACTION of the area `volume`
+        mean_square = (rmax ** 3 - rmin ** 3) / (3.0 * (rmax - rmin)) if rmax > rmin else rmin ** 2
+        return max(1, int(round(PLANAR_TARGET_FRACTION * volume / (math.pi * mean_square))))
     mean_cube = (rmax ** 4 - rmin ** 4) / (4.0 * (rmax - rmin)) if rmax > rmin else rmin ** 3
     return max(1, int(round(TARGET_SOLID_FRACTION * volume / (4.0 / 3.0 * math.pi * mean_cube))))
 
 
-def loose_cloud(volume, lo, hi, inside, ratio, particles, seed):
+def loose_cloud(volume, lo, hi, inside, ratio, particles, seed, planar=False):
     """Seeded random cloud of exactly `particles` spheres, radii uniform in [rmax/ratio, rmax].
 
     makeCloud gives non-overlapping random centres; the radii are then drawn from our own seeded
     uniform distribution (makeCloud's own fuzz does not keep the requested ratio) and scaled to a
     solid fraction of 0.25, so the few overlaps left are small and the frictionless growth resolves them.
     """
-    box_volume = np.prod(np.subtract(hi, lo))
+    box_volume = np.prod(np.subtract(hi, lo)[:2] if planar else np.subtract(hi, lo))
     n_box = int(round(1.3 * particles * box_volume / volume))
     sp = pack.SpherePack()
     sp.makeCloud(lo, hi, rMean=-1, rRelFuzz=0.0, num=n_box, porosity=0.75, seed=seed)
     rng = np.random.default_rng(seed)
     unit = rng.uniform(1.0 / ratio, 1.0, size=particles)
     scale = (0.25 * volume / np.sum(4.0 / 3.0 * math.pi * unit ** 3)) ** (1.0 / 3.0)
+    if planar:  # slab: area fraction 0.25, in-plane motion only
+        scale = (0.25 * volume / np.sum(math.pi * unit ** 2)) ** 0.5
     radii = scale * unit
     kept = [c for c, _ in sp if inside(c, scale)][:particles]
+    denser = 1.3
+    while len(kept) < particles and denser < 20:
+        # Thin containers (the 1 mm stretching plate of 0.1-0.3 mm spheres): too few cloud centres
+        # lie a radius away from the walls, so draw a denser cloud. Packings whose first cloud
+        # sufficed are unchanged.
+        denser *= 1.5
+        sp = pack.SpherePack()
+        sp.makeCloud(lo, hi, rMean=-1, rRelFuzz=0.0, num=int(round(denser * particles * box_volume / volume)),
+                     porosity=0.75, seed=seed)
+        kept = [c for c, _ in sp if inside(c, scale)][:particles]
     if len(kept) < particles:
         raise SystemExit(f"the cloud placed only {len(kept)} of {particles} spheres in the container")
     for c, r in zip(kept, radii):
-        O.bodies.append(utils.sphere(c, r, material="pack"))
+        body = O.bodies[O.bodies.append(utils.sphere(c, r, material="pack"))]
+        if planar:
+            body.state.blockedDOFs = "zXY"
     return len(kept)
 
 
@@ -155,8 +188,9 @@ def main():
         raise SystemExit(f"--radius-range must satisfy 0 < rmin <= rmax, got {rmin} {rmax}")
     t0 = time.time()
     volume, lo, hi, inside, walls, wall_area = container(a.shape, a.dims)
-    particles = target_count(volume, rmin, rmax)
-    n = loose_cloud(volume, lo, hi, inside, rmax / rmin, particles, a.seed)
+    planar = a.shape == "slab"
+    particles = target_count(volume, rmin, rmax, planar)
+    n = loose_cloud(volume, lo, hi, inside, rmax / rmin, particles, a.seed, planar)
     ids = sphere_ids()
     O.engines = [
         ForceResetter(),
@@ -200,7 +234,8 @@ def main():
         "rmin": float(radii.min()),
         "rmax": float(radii.max()),
         "rmean": float(radii.mean()),
-        "solid_fraction": float(np.sum(4.0 / 3.0 * math.pi * radii ** 3) / volume),
+        "solid_fraction": float(np.sum(math.pi * radii ** 2) / volume if planar
+                                else np.sum(4.0 / 3.0 * math.pi * radii ** 3) / volume),
         "coordination_number": coordination_jammed,
         "shrink_factor": shrink,
         "final_wall_pressure_over_modulus": wall_pressure(walls, wall_area),

@@ -32,6 +32,11 @@ def parse_args(argv=None, extra=()):
     parser = argparse.ArgumentParser()
     parser.add_argument("--params", required=True, help="JSON file or JSON string of run parameters")
     parser.add_argument("--out", required=True, help="HDF5 record to write (atomically)")
+    # Wall-clock minutes between checkpoints (0: none). The workflow sets it from config key
+    # yade.checkpoint_minutes through DEM_CHECKPOINT_MINUTES, outside the run's params: it changes
+    # nothing in the result, so changing it must not make Snakemake rerun finished runs.
+    parser.add_argument("--checkpoint-minutes", type=float,
+                        default=float(os.environ.get("DEM_CHECKPOINT_MINUTES") or 0.0))
     for name in extra:
         parser.add_argument("--" + name, required=True)
     args = parser.parse_args(sys.argv[1:] if argv is None else argv)
@@ -487,23 +492,38 @@ class PeakDrop:
         return None
 
 
+_signals = {"defer": False, "pending": None}  # set by run_until when a Checkpoint is enabled
+
+
 def install_signal_handlers():
-    """SIGTERM/SIGINT (Slurm preemption, Ctrl-C) end YADE without writing a record."""
+    """SIGTERM/SIGINT (Slurm preemption, Ctrl-C) end YADE without writing a record.
+
+    While `run_until` runs with an enabled Checkpoint, the first signal only asks for a last
+    checkpoint at the end of the current chunk (then the run exits the same way); a second one exits at once.
+    """
     def handler(signum, _frame):
+        if _signals["defer"] and _signals["pending"] is None:
+            _signals["pending"] = signum
+            log(f"signal {signum}: saving a checkpoint at the end of this chunk, then stopping")
+            return
         log(f"signal {signum}: stopping without writing a record")
         os._exit(128 + signum)
     signal.signal(signal.SIGTERM, handler)
     signal.signal(signal.SIGINT, handler)
 
 
-def run_until(record_every, sample, stops, max_steps, progress_every=10):
+def run_until(record_every, sample, stops, max_steps, progress_every=10, checkpoint=None):
     """Advance in chunks of `record_every` steps, calling `sample()` after each chunk.
 
     `sample()` records one row and returns a dict for the stop checks; `stops` is a list of callables
     taking that dict and returning a reason string or None. Returns (stop_reason, steps).
+    `checkpoint` (a Checkpoint, already restored): saved at the end of a chunk, after the stop checks,
+    whenever its interval has passed or a signal asked for it (see install_signal_handlers).
     """
     n = 0
     reason = None
+    if checkpoint is not None and checkpoint.enabled:
+        _signals["defer"] = True
     while reason is None:
         O.run(record_every, True)
         state = sample()
@@ -514,10 +534,132 @@ def run_until(record_every, sample, stops, max_steps, progress_every=10):
                 break
         if reason is None and O.iter >= max_steps:
             reason = f"step cap {max_steps}"
+        if reason is None and checkpoint is not None:
+            checkpoint.at_chunk_end()
         if n % progress_every == 0 or reason:
             log("step {} t={:.3e}s {}".format(
                 O.iter, O.time, " ".join(f"{k}={v:.4g}" for k, v in state.items() if isinstance(v, float))))
     return reason, O.iter
+
+
+class Checkpoint:
+    """Saves a run every `every_minutes` of wall time; a restarted run continues from the last save.
+
+    One file beside the record, `<out>.checkpoint`: a pickle of the YADE scene (O.save, binary), the
+    scene script's Python-side state (`objects`) and a fingerprint of everything that defines the run
+    (params, the input files' contents, the scene script and this module, YADE's version). It is
+    written to `<out>.checkpoint.tmp` and renamed, so a kill while saving keeps the previous one
+    whole. `restore()` ignores a checkpoint with another fingerprint (a changed run starts afresh).
+    The record is still written only once, at the end (Record.write, atomic); `discard()` removes the
+    checkpoint after that, so neither a failed nor a resumed job ever touches a finished output.
+
+    objects: name -> object to carry over: a dict (restored in place) or an object with a __dict__
+    (its attributes are restored); their contents must pickle (numbers, lists, dicts, minieigen vectors).
+    every_minutes <= 0 switches it off: nothing is saved or restored. `started`: the run's start
+    (time.time(), default now), so that wall_seconds() counts the set-up of every attempt too.
+    """
+
+    def __init__(self, out, every_minutes, params, inputs=(), objects=None, started=None):
+        self.path = out + ".checkpoint"
+        self.every = 60.0 * max(0.0, float(every_minutes or 0.0))
+        self.objects = dict(objects or {})
+        self.fingerprint = self._fingerprint(params, inputs)
+        self.started = time.time() if started is None else started
+        self.last_save = time.time()
+        self.resumed_from_step = 0
+        self.wall_seconds_before = 0.0  # wall time of the attempts before this one
+        self.saves = 0
+
+    @staticmethod
+    def _fingerprint(params, inputs):
+        import hashlib
+        digest = hashlib.sha256(json.dumps(params, sort_keys=True).encode())
+        for path in list(inputs) + [os.path.abspath(sys.argv[0]), os.path.abspath(__file__)]:
+            with open(path, "rb") as f:
+                digest.update(hashlib.sha256(f.read()).digest())
+        digest.update(str(yade.config.version).encode())
+        return digest.hexdigest()
+
+    @property
+    def enabled(self):
+        return self.every > 0
+
+    def restore(self):
+        """Load this run's last checkpoint if there is one; return the step it resumes at (0: none)."""
+        import pickle
+        if not self.enabled or not os.path.exists(self.path):
+            return 0
+        try:
+            with open(self.path, "rb") as f:
+                saved = pickle.load(f)
+        except Exception as e:  # a truncated file cannot come from save(); be safe anyway
+            log(f"checkpoint {self.path} unreadable ({e}): starting from step 0")
+            return 0
+        if saved.get("fingerprint") != self.fingerprint:
+            log(f"checkpoint {self.path} is from another run (params, inputs or code differ): starting from step 0")
+            return 0
+        scene = self.path + ".load.yade.gz"
+        with open(scene, "wb") as f:
+            f.write(saved["scene"])
+        O.load(scene)
+        os.remove(scene)
+        for name, state in saved["objects"].items():
+            obj = self.objects[name]
+            if isinstance(obj, dict):
+                obj.clear()
+                obj.update(state)
+            else:
+                obj.__dict__.update(state)
+        self.resumed_from_step = O.iter
+        self.wall_seconds_before = saved["wall_seconds"]
+        log(f"resumed from the checkpoint of step {O.iter} (t={O.time:.3e}s, {saved['wall_seconds']:.0f} s of "
+            "wall time before)")
+        return O.iter
+
+    def save(self):
+        import pickle
+        scene = self.path + ".save.yade.gz"
+        O.save(scene)
+        with open(scene, "rb") as f:
+            blob = {"fingerprint": self.fingerprint, "step": O.iter, "time": O.time, "scene": f.read(),
+                    "wall_seconds": self.wall_seconds(),
+                    "objects": {name: dict(obj) if isinstance(obj, dict) else dict(obj.__dict__)
+                                for name, obj in self.objects.items()}}
+        os.remove(scene)
+        tmp = self.path + ".tmp"
+        with open(tmp, "wb") as f:
+            pickle.dump(blob, f, protocol=pickle.HIGHEST_PROTOCOL)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, self.path)
+        self.last_save = time.time()
+        self.saves += 1
+        log(f"checkpoint at step {O.iter}: {self.path}")
+
+    def at_chunk_end(self):
+        """Called by run_until between chunks: save if due; after a deferred signal, save and exit."""
+        if not self.enabled:
+            return
+        signum = _signals["pending"]
+        if signum is not None or time.time() - self.last_save >= self.every:
+            self.save()
+        if signum is not None:
+            log(f"signal {signum}: stopped at step {O.iter} after the checkpoint, without writing a record")
+            os._exit(128 + signum)
+
+    def wall_seconds(self):
+        """Wall time of this run over all its attempts so far."""
+        return self.wall_seconds_before + time.time() - self.started
+
+    def discard(self):
+        """Remove the checkpoint (call after the record is written)."""
+        for path in (self.path, self.path + ".tmp", self.path + ".save.yade.gz", self.path + ".load.yade.gz"):
+            if os.path.exists(path):
+                os.remove(path)
+
+    def provenance(self):
+        return {"checkpoint_minutes": self.every / 60.0, "checkpoints_saved": self.saves,
+                "resumed_from_step": self.resumed_from_step, "wall_seconds_before_resume": self.wall_seconds_before}
 
 
 def add_python_engine(name, obj, method, every):
@@ -542,3 +684,142 @@ class VelocityRamp:
             for e in O.engines:
                 if getattr(e, "label", "") == "ramp_runner":
                     e.dead = True
+
+
+# ---------------------------------------------------------------------------------------------
+# Non-rotational bonds: the study's NRotBondPrms (Section 3.3.2), used by the stretching scene.
+# ESyS-Particle's rules (Model/BondedInteraction.cpp, Model/FrictionInteraction.cpp) imposed on
+# CohFrictPhys with the moment law switched off (CohFrictMat momentRotationLaw=False).
+
+
+def nrot_bond_stiffness(normal_k, r1, r2):
+    """Spring constant of an NRotBondPrms bond with scaling=True, as ESyS-Particle computes it.
+
+    ESyS: effR = (R1+R2)/2, effL = R1+R2, effA = effR^2 (no pi), k = normalK effA/effL, so
+    k = normalK (R1+R2)/4: normalK is a modulus (force per length^2; Pa in SI).
+    """
+    return normal_k * (r1 + r2) / 4.0
+
+
+def nrot_friction_stiffness(modulus, r1, r2):
+    """NRotFrictionPrms with scaling=True: normalK and shearK are multiplied by (R1+R2)/2 (ESyS)."""
+    return modulus * 0.5 * (r1 + r2)
+
+
+def nrot_material(normal_k, shear_k, density, friction, rotations=False, label="nrot"):
+    """CohFrictMat for NRot bonds and the frictional contacts between unbonded particles.
+
+    Contacts formed after bonding get YADE's kn = 2 E R1 R2/(R1+R2) and ks = poisson kn: with
+    young = normalK and poisson = shearK/normalK that is ESyS's NRotFrictionPrms for equal radii and
+    between 0.75 and 1 of it for radius ratios up to 3. `rotations=True` (the benchmark's rotational
+    law) switches the moment law on; bonds then also get bending and twisting springs.
+    """
+    return CohFrictMat(young=normal_k, poisson=shear_k / normal_k, density=density,
+                       frictionAngle=math.atan(friction), normalCohesion=1e300, shearCohesion=1e300,
+                       isCohesive=True, fragile=True, momentRotationLaw=bool(rotations),
+                       etaRoll=-1, etaTwist=-1, label=label)
+
+
+def nrot_bond_packing(normal_k, break_distance, rotations=False):
+    """Bond every pair within the detection range as an NRotBondPrms spring; return the bonded pairs.
+
+    Call once the engines are in O.engines (one step at a vanishing dt creates the bonds, as in
+    `bond_packing`). Per bond: kn = normalK (R1+R2)/4, no shear spring (ks = 0), no moments (kr = ktw
+    = 0; with `rotations` the beam values of Eq. 19 with E = normalK, for the benchmark only), stress-
+    free at the initial distance d0 (unp = R1+R2-d0), and ESyS's break rule: broken when
+    d - (R1+R2) > breakDistance (R1+R2), i.e. YADE's tension threshold
+    normalAdhesion = kn (d - d0) at that d = kn (breakDistance (R1+R2) + R1+R2-d0).
+    """
+    dt_run = O.dt
+    O.dt = 1e-30
+    O.step()
+    O.dt = dt_run
+    O.engines[1].boundDispatcher.functors[0].aabbEnlargeFactor = 1.0
+    O.engines[2].geomDispatcher.functors[0].interactionDetectionFactor = 1.0
+    pairs = []
+    for i in O.interactions:
+        if not isinstance(i.phys, CohFrictPhys):
+            continue
+        r1, r2 = O.bodies[i.id1].shape.radius, O.bodies[i.id2].shape.radius
+        p = i.phys
+        p.kn = nrot_bond_stiffness(normal_k, r1, r2)
+        p.ks = 0.0
+        if rotations:
+            beam = beam_properties(normal_k, 0.25, r1, r2)
+            p.kr, p.ktw = beam["kr"], beam["ktw"]
+        else:
+            p.kr = p.ktw = 0.0
+        p.unp = i.geom.penetrationDepth
+        p.normalAdhesion = p.kn * (break_distance * (r1 + r2) + i.geom.penetrationDepth)
+        p.shearAdhesion = 1e300
+        p.cohesionBroken = False
+        p.shearForce = Vector3(0, 0, 0)
+        p.moment_bending = Vector3(0, 0, 0)
+        p.moment_twist = Vector3(0, 0, 0)
+        pairs.append((i.id1, i.id2))
+    return pairs
+
+
+def nrot_network_time_step(contact_young=None, rotations=False):
+    """Critical time step of a central-spring network with kinematic (clamped) particles in it.
+
+    `network_time_step` drops every pair with a non-dynamic member, so a particle bonded to a clamp
+    loses that spring from its Gershgorin row; here the row of dynamic particle i is
+    sum_j k_ij (1/m_i + [j dynamic]/sqrt(m_i m_j)), and dt < 2/sqrt(max row). k_ij is the larger of the
+    bond's kn and, with `contact_young`, the kn YADE gives a contact formed between the same two
+    particles later (2 E R1 R2/(R1+R2)), so the bound still holds once bonds turn into contacts.
+    With `rotations` the rotational rows (kr, ktw and the moments of inertia) are included too.
+    """
+    rows = {}
+    for i in O.interactions:
+        p = i.phys
+        if type(p) is not CohFrictPhys or p.cohesionBroken:
+            continue
+        ids = (i.id1, i.id2)
+        bodies = [O.bodies[k] for k in ids]
+        k = p.kn
+        if contact_young is not None:
+            r1, r2 = bodies[0].shape.radius, bodies[1].shape.radius
+            k = max(k, 2.0 * contact_young * r1 * r2 / (r1 + r2))
+        for me, other in ((0, 1), (1, 0)):
+            b, o = bodies[me], bodies[other]
+            if not b.dynamic:
+                continue
+            m = b.state.mass
+            row = k * (1.0 / m + (1.0 / math.sqrt(m * o.state.mass) if o.dynamic else 0.0))
+            rows[(ids[me], "t")] = rows.get((ids[me], "t"), 0.0) + row
+            if rotations:
+                inertia, other_inertia = b.state.inertia[0], o.state.inertia[0]
+                k_rot = max(p.kr, p.ktw) + p.ks * b.shape.radius ** 2
+                row = k_rot * (1.0 / inertia + (1.0 / math.sqrt(inertia * other_inertia) if o.dynamic else 0.0))
+                rows[(ids[me], "r")] = rows.get((ids[me], "r"), 0.0) + row
+    lam = max(rows.values(), default=0.0)
+    return 2.0 / math.sqrt(lam) if lam > 0 else float("inf")
+
+
+def viscous_drag_engines(ids, viscosity, bins=16):
+    """The study's LinDampingPrms (force -viscosity m v on every particle) as LinearDragEngines.
+
+    NewtonIntegrator has only YADE's local (non-viscous) damping. LinearDragEngine applies
+    F = -6 pi nu r v, proportional to r rather than to the mass, so the particles are binned
+    geometrically by radius and each bin gets nu = viscosity sum(m)/(6 pi sum(r)): every bin's total
+    drag coefficient is viscosity x its mass. Returns (engines, largest relative error of one
+    particle's drag coefficient against viscosity m).
+    """
+    if viscosity <= 0 or not ids:
+        return [], 0.0
+    radii = {i: O.bodies[i].shape.radius for i in ids}
+    lo, hi = min(radii.values()), max(radii.values())
+    span = math.log(hi / lo) if hi > lo else 1.0
+    groups = {}
+    for i, r in radii.items():
+        k = min(bins - 1, int(bins * math.log(r / lo) / span)) if hi > lo else 0
+        groups.setdefault(k, []).append(i)
+    engines, worst = [], 0.0
+    for k, members in sorted(groups.items()):
+        mass = sum(O.bodies[i].state.mass for i in members)
+        nu = viscosity * mass / (6.0 * math.pi * sum(radii[i] for i in members))
+        for i in members:
+            worst = max(worst, abs(6.0 * math.pi * nu * radii[i] / (viscosity * O.bodies[i].state.mass) - 1.0))
+        engines.append(LinearDragEngine(ids=members, nu=nu, label=f"drag{k}"))
+    return engines, worst

@@ -2,8 +2,10 @@
 
     yade -n -j1 -x yade_scripts/uniaxial_compression.py --packing P.h5 --params RUN.json --out R.h5
 
-Both platens move towards each other at v = velocity_over_c * sqrt(E/rho), ramped over
-`ramp_transits` P-wave transits of the sample. No gravity (a laboratory test). The run stops at
+Both platens move towards each other at v = (v/c) sqrt(E/rho), ramped over `ramp_transits` P-wave
+transits of the sample, with v/c = min(velocity_over_c, velocity_per_strength x cohesion/E): the
+peak strain grows with cohesion/E, so brittle sets are loaded more slowly to stay quasi-static
+(tens of wave transits to the peak). No gravity (a laboratory test). The run stops at
 failure (stress below `stop_drop_fraction` of its peak, after the peak), at `strain_cap`, or when the
 watchdog sees a numerical blow-up.
 """
@@ -46,8 +48,10 @@ if p["criterion"] == "eq17":
     dem.add_python_engine("bond_book", book, "check_eq17", p["eq17_every"])
 
 wave_speed = math.sqrt(E / rho)
-speed = p["velocity_over_c"] * wave_speed
+velocity_over_c = min(p["velocity_over_c"], p["velocity_per_strength"] * p["cohesion_Pa"] / E)
+speed = velocity_over_c * wave_speed
 transit = height / wave_speed
+record_every = max(1, int(round(transit / O.dt / p["records_per_transit"])))
 ramp = dem.VelocityRamp([(bottom, (0, 0, speed)), (top, (0, 0, -speed))], p["ramp_transits"] * transit)
 dem.add_python_engine("ramp", ramp, "apply", 10)
 ramp.apply()
@@ -111,8 +115,12 @@ stops = [
     lambda s: f"strain cap {p['strain_cap']}" if s["strain_axial"] >= p["strain_cap"] else None,
 ]
 dem.log(f"uniaxial compression: {len(radii)} particles, {bonds_initial} bonds, " + dem.describe_time_step(timestep)
-        + f", v={speed:.3e} m/s (v/c={p['velocity_over_c']})")
-reason, steps = dem.run_until(p["record_every"], sample, stops, p["max_steps"])
+        + f", v={speed:.3e} m/s (v/c={velocity_over_c:.3g}), record every {record_every} steps")
+# Checkpoint and resume (config yade.checkpoint_minutes, off by default): the YADE scene and the Python state.
+checkpoint = dem.Checkpoint(args.out, args.checkpoint_minutes, p, inputs=[args.packing], started=wall_start,
+                            objects={"record": record, "book": book, "work": work, "strength": strength, "ramp": ramp})
+checkpoint.restore()
+reason, steps = dem.run_until(record_every, sample, stops, p["max_steps"], checkpoint=checkpoint)
 status = "unstable" if reason.startswith("unstable") else "ok"
 peak_index = max(range(len(record.rows)), key=lambda k: record.rows[k][record.columns.index("stress_axial")])
 peak_time = record.rows[peak_index][record.columns.index("time")]
@@ -121,7 +129,7 @@ record.write(args.out, dem.provenance(p, timestep, {
     "status": status,
     "stop_reason": reason,
     "steps": steps,
-    "wall_seconds": time.time() - wall_start,
+    "wall_seconds": checkpoint.wall_seconds(),
     "particles": len(radii),
     "bonds_initial": bonds_initial,
     "packing_file": os.path.abspath(args.packing),
@@ -130,9 +138,12 @@ record.write(args.out, dem.provenance(p, timestep, {
     "sample_height": height,
     "wave_speed": wave_speed,
     "platen_speed": speed,
-    "velocity_over_c": p["velocity_over_c"],
+    "velocity_over_c": velocity_over_c,
+    "record_every": record_every,
     "wave_transit_time": transit,
     "wave_transits_to_peak": peak_time / transit,
     "ramp_time": p["ramp_transits"] * transit,
+    **checkpoint.provenance(),
 }))
+checkpoint.discard()
 dem.log(f"done: {reason}; {steps} steps; record {args.out}")

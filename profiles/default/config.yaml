@@ -3,6 +3,6 @@ cores: 2                    # one YADE thread per job, jobs in parallel (see REA
 printshellcmds: false
 keep-going: true            # one failing parameter set does not stop the others
 rerun-incomplete: true
-retries: 0
-latency-wait: 5
 show-failed-logs: true
+# retries and latency-wait are left at Snakemake's defaults (0, 5 s) here: this workflow profile is also
+# loaded under --profile profiles/slurm and would override, key by key, the cluster values set there.

@@ -1,0 +1,323 @@
+"""Per-run values of the Brazilian disc test (study Section 4.3) and the claims of its Figs. 17, 19-23.
+
+    python -m analysis.brazilian results/runs/brazilian/brazilian_g200.h5 ...   (prints one line a run)
+
+Units are SI: load P in N, displacement d of the upper plate in m, energies in J, stresses in Pa.
+Definitions (docs/brazilian.md):
+- Pmax: the largest recorded load on the upper plate; d_c: the plate displacement at that record.
+- Epot = E_bond + E_contact + E_plate (intact bonds, frictional particle contacts, plate contacts);
+  Ekin = Ek_linear + Ek_rotational; Gamma = W - (Ekin + Epot), W the work of the upper plate.
+- sigma_t = P/(pi R L) = 2 P/(pi D t) (Eq. 26) with the nominal disc diameter D and thickness t.
+- Nucleation site: the bonds broken in the records up to and including the one in which the first
+  1 % of all the run's broken bonds had broken (ties within that record included; at least one bond),
+  given by their mean distance from the disc centre r/R, mean |y|/R (y: the loading axis) and |x|/R.
+"""
+import argparse
+import math
+
+import numpy as np
+
+from analysis.records import read_record
+
+ELASTIC_CHECK = 0.25      # "small displacement": d = 0.25 d_c
+NUCLEATION_SHARE = 0.01   # the first 1 % of broken bonds
+BAND = 0.25               # the loading-plane band |x| < BAND R (the main crack of Fig. 17)
+
+
+def tensile_strength(load, diameter, thickness):
+    """Eq. 26: sigma_t = P / (pi R L) = 2 P / (pi D t) (Pa for N and m)."""
+    return 2.0 * load / (math.pi * diameter * thickness)
+
+
+def band_area_fraction(band=BAND):
+    """Share of a disc's area within |x| < band R: what uniformly scattered breaks would give."""
+    a = band
+    return 2.0 / math.pi * (a * math.sqrt(1.0 - a * a) + math.asin(a))
+
+
+def linear_fit(x, y):
+    """Least-squares line y = slope x + intercept; returns (slope, intercept, R^2); R^2 is NaN below 3 points."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    if len(x) < 2:
+        return float("nan"), float("nan"), float("nan")
+    slope, intercept = np.polyfit(x, y, 1)
+    if len(x) < 3:
+        return float(slope), float(intercept), float("nan")
+    residual = y - (slope * x + intercept)
+    total = np.sum((y - y.mean()) ** 2)
+    r2 = 1.0 - np.sum(residual ** 2) / total if total > 0 else float("nan")
+    return float(slope), float(intercept), float(r2)
+
+
+def relative_spread(values):
+    """(max - min) / mean."""
+    v = np.asarray(values, float)
+    return float((v.max() - v.min()) / v.mean()) if len(v) else float("nan")
+
+
+def energies(series):
+    """Add Ekin, Epot (J) to a record's series (a DataFrame, returned modified)."""
+    s = series.copy()
+    s["Ekin"] = s.Ek_linear + s.Ek_rotational
+    s["Epot"] = s.E_bond + s.E_contact + s.E_plate
+    return s
+
+
+def nucleation(breaks, radius, share=NUCLEATION_SHARE):
+    """Where the first `share` of the broken bonds lie (see the module docstring)."""
+    if len(breaks) == 0:
+        return {"nucleation_bonds": 0, "nucleation_r_over_R": np.nan, "nucleation_absy_over_R": np.nan,
+                "nucleation_absx_over_R": np.nan, "nucleation_site": "no break"}
+    order = np.argsort(breaks[:, 0], kind="stable")
+    b = breaks[order]
+    m = max(1, int(math.ceil(share * len(b))))
+    first = b[b[:, 0] <= b[m - 1, 0]]
+    x, y = first[:, 2] / radius, first[:, 3] / radius
+    r, absy, absx = float(np.mean(np.hypot(x, y))), float(np.mean(np.abs(y))), float(np.mean(np.abs(x)))
+    if r < 1.0 / 3.0:
+        site = "centre"
+    elif absy > 2.0 / 3.0 and absx < 1.0 / 3.0:
+        site = "near the plates"
+    elif absx < BAND:
+        site = "on the loading diameter, between centre and plates"
+    else:
+        site = "off the loading diameter"
+    return {"nucleation_bonds": int(len(first)), "nucleation_r_over_R": r, "nucleation_absy_over_R": absy,
+            "nucleation_absx_over_R": absx, "nucleation_site": site}
+
+
+def analyse(path):
+    """Per-run values of one record (a dict); `series` (with Ekin, Epot) and `breaks` ride along."""
+    rec = read_record(path)
+    p, a = rec.params, rec.attrs
+    s = energies(rec.series)
+    rmin, rmax = p["radius_range"]
+    diameter, thickness = a["disc_diameter"], a["disc_thickness"]
+    breaks = rec.datasets.get("breaks", np.zeros((0, 5)))
+    k = int(s.load.values.argmax())
+    d_c = float(s.displacement.iloc[k])
+    pmax = float(s.load.iloc[k])
+    early = s[s.displacement >= ELASTIC_CHECK * d_c].iloc[0]
+    before = s[(s.displacement >= ELASTIC_CHECK * d_c) & (s.displacement <= d_c)]
+    gamma = before.Gamma.values
+    drawdown = float(np.max(np.maximum.accumulate(gamma) - gamma)) if len(gamma) else np.nan
+    in_band = float(np.mean(np.abs(breaks[:, 2]) < BAND * diameter / 2)) if len(breaks) else np.nan
+    row = {
+        "run_id": p["run_id"],
+        "rmax_over_rmin": rmax / rmin,
+        "rmin_m": rmin,
+        "rmax_m": rmax,
+        "study_rmin_m": rmin * p["study_rmax"] / rmax,
+        "particles": int(a["particles"]),
+        "bonds_initial": int(a["bonds_initial"]),
+        "Pmax_N": pmax,
+        "d_c_m": d_c,
+        "d_c_over_D": d_c / diameter,
+        "Epot_dc_J": float(s.Epot.iloc[k]),
+        "E_bond_dc_J": float(s.E_bond.iloc[k]),
+        "Ekin_dc_J": float(s.Ekin.iloc[k]),
+        "W_dc_J": float(s.W_external.iloc[k]),
+        "Gamma_dc_J": float(s.Gamma.iloc[k]),
+        "sigma_t_Pa": tensile_strength(pmax, diameter, thickness),
+        "sigma_t_over_cohesion": tensile_strength(pmax, diameter, thickness) / p["cohesion_Pa"],
+        "bonds_broken_at_dc": int(s.bonds_broken.iloc[k]),
+        "bonds_broken_final": int(s.bonds_broken.iloc[-1]),
+        "load_final_over_Pmax": float(s.load.iloc[-1] / pmax),
+        "load_imbalance_at_dc": float(abs(s.load.iloc[k] - s.load_lower.iloc[k]) / pmax),
+        "elastic_gamma_over_W": float(abs(early.Gamma) / early.W_external) if early.W_external > 0 else np.nan,
+        "elastic_bonds_broken": int(early.bonds_broken),
+        "gamma_dc_over_W": float(s.Gamma.iloc[k] / s.W_external.iloc[k]),
+        "gamma_drawdown_over_gamma_dc": drawdown / float(s.Gamma.iloc[k]) if s.Gamma.iloc[k] > 0 else np.nan,
+        "epot_exponent": epot_exponent(s, d_c),
+        "breaks_in_band": in_band,
+        "disc_diameter_m": diameter,
+        "disc_thickness_m": thickness,
+        "dt_s": a["dt"],
+        "dt_limited_by": a.get("dt_limited_by", ""),
+        "steps": int(a["steps"]),
+        "wall_seconds": float(a["wall_seconds"]),
+        "status": a["status"],
+        "stop_reason": a["stop_reason"],
+    }
+    row.update(nucleation(breaks, diameter / 2))
+    row["series"] = s
+    row["breaks"] = breaks
+    row["final_positions"] = rec.datasets.get("final_positions")
+    row["radii"] = rec.datasets.get("radii")
+    row["broken_per_particle"] = rec.datasets.get("broken_per_particle")
+    return row
+
+
+def epot_exponent(s, d_c, lo=0.2, hi=0.8):
+    """Slope of log Epot against log d over lo d_c <= d <= hi d_c (2 for harmonic loading, Fig. 21)."""
+    w = s[(s.displacement >= lo * d_c) & (s.displacement <= hi * d_c) & (s.Epot > 0)]
+    if len(w) < 3:
+        return float("nan")
+    return float(np.polyfit(np.log(w.displacement), np.log(w.Epot), 1)[0])
+
+
+# ---------------------------------------------------------------------------------------------
+# Claims (Section 4.3.3). Thresholds are fixed here, before any comparison:
+LINEAR_R2 = (0.95, 0.80)        # R^2 for 'reproduced' / 'partly reproduced' of a linear dependence
+STRONG_PMAX = (1.5, 1.1)        # Pmax(largest Rmax/Rmin) / Pmax(smallest): strong / some dependence
+WEAK_DC = 0.25                  # relative spread (max-min)/mean of d_c that counts as weak
+ELASTIC_GAMMA = (0.02, 0.10)    # |Gamma|/W at 0.25 d_c: near zero / small
+MONOTONE = 0.05                 # largest fall of Gamma below its running maximum, / Gamma(d_c)
+NONELASTIC = 0.01               # Gamma(d_c)/W(d_c) above which non-elastic transfer is visible
+EXPONENT = ((1.8, 2.2), (1.5, 2.5))
+BAND_SHARE = 0.5                # share of broken bonds in the loading-plane band for a central crack
+
+
+def _linear_verdict(slope, r2):
+    if not np.isfinite(r2):
+        return "not testable here"
+    if slope > 0 and r2 >= LINEAR_R2[0]:
+        return "reproduced"
+    if slope > 0 and r2 >= LINEAR_R2[1]:
+        return "partly reproduced"
+    return "not reproduced"
+
+
+def claims(rows, figures):
+    """Claims table rows (dicts with CLAIM_COLUMNS) from the stable runs' per-run values."""
+    ok = sorted([r for r in rows if r["status"] == "ok"], key=lambda r: r["rmax_over_rmin"])
+    n = len(ok)
+    g = np.array([r["rmax_over_rmin"] for r in ok])
+    inv_rmin = np.array([1.0 / r["rmin_m"] for r in ok])
+    pmax = np.array([r["Pmax_N"] for r in ok])
+    d_c = np.array([r["d_c_m"] for r in ok])
+    epot = np.array([r["Epot_dc_J"] for r in ok])
+    fig23, fig19, fig22, fig21, fig17 = (figures[k] for k in ("scaling", "load", "gamma", "energies", "disc"))
+    out = []
+
+    slope, intercept, r2 = linear_fit(inv_rmin, pmax)
+    out.append({
+        "claim": "Pmax is linear in 1/Rmin at fixed Rmax (Fig. 23)",
+        "study": "'almost perfectly linear' (Fig. 23; no numbers printed)",
+        "ours": f"Pmax = {slope:.4g} N m x (1/Rmin) + {intercept:.4g} N, R^2 = {r2:.4f} ({n} runs, "
+                f"Rmax/Rmin {g.min():.3g}-{g.max():.3g})" if n else "no stable run",
+        "verdict": _linear_verdict(slope, r2) if n else "not testable here",
+        "note": f"figure {fig23}; reproduced if slope > 0 and R^2 >= {LINEAR_R2[0]}, partly if R^2 >= {LINEAR_R2[1]}",
+    })
+    ratio = pmax[-1] / pmax[0] if n >= 2 else np.nan
+    out.append({
+        "claim": "Pmax depends strongly on Rmin: discs of smaller particles are stronger (Figs. 19, 23)",
+        "study": "'strongly depend', 'significant mechanical strengthening' (no numbers printed)",
+        "ours": f"Pmax(Rmax/Rmin={g[-1]:.3g}) / Pmax(Rmax/Rmin={g[0]:.3g}) = {ratio:.3f}; relative spread "
+                f"{relative_spread(pmax):.3f}" if n >= 2 else "fewer than 2 stable runs",
+        "verdict": ("not testable here" if not np.isfinite(ratio) else "reproduced" if ratio >= STRONG_PMAX[0]
+                    else "partly reproduced" if ratio >= STRONG_PMAX[1] else "not reproduced"),
+        "note": f"figure {fig19}; reproduced if the ratio >= {STRONG_PMAX[0]}, partly if >= {STRONG_PMAX[1]}",
+    })
+    spread_dc, spread_p = (relative_spread(d_c), relative_spread(pmax)) if n >= 2 else (np.nan, np.nan)
+    if not np.isfinite(spread_dc):
+        verdict = "not testable here"
+    elif spread_dc <= WEAK_DC and spread_dc < spread_p:
+        verdict = "reproduced"
+    elif spread_dc <= WEAK_DC:
+        verdict = "partly reproduced"
+    else:
+        verdict = "not reproduced"
+    dc_over_d = [r["d_c_over_D"] for r in ok]
+    out.append({
+        "claim": "The critical displacement d_c depends only weakly on Rmax/Rmin (Figs. 19, 23)",
+        "study": "d_c from about 0.10 to 0.12 mm (relative spread 0.18) on D = 10 mm (d_c/D 0.010-0.012)",
+        "ours": f"d_c/D {min(dc_over_d):.4f}-{max(dc_over_d):.4f}; relative spread {spread_dc:.3f} "
+                f"(Pmax: {spread_p:.3f})" if n >= 2 else "fewer than 2 stable runs",
+        "verdict": verdict,
+        "note": f"figure {fig23}; reproduced if the spread <= {WEAK_DC} and below Pmax's, partly if only "
+                f"<= {WEAK_DC}",
+    })
+    slope, intercept, r2 = linear_fit(g, epot)
+    out.append({
+        "claim": "The potential energy at d_c is linear in Rmax/Rmin (Fig. 23)",
+        "study": "'a quite similar behaviour' to Pmax's almost perfect linearity (no numbers printed)",
+        "ours": f"Epot(d_c) = {slope:.4g} J x Rmax/Rmin + {intercept:.4g} J, R^2 = {r2:.4f} ({n} runs)"
+                if n else "no stable run",
+        "verdict": _linear_verdict(slope, r2) if n else "not testable here",
+        "note": f"figure {fig23}; Epot = bonds + particle contacts + plate contacts; thresholds as for Pmax",
+    })
+    worst = max((r["elastic_gamma_over_W"] for r in ok), default=np.nan)
+    broken = max((r["elastic_bonds_broken"] for r in ok), default=0)
+    if not np.isfinite(worst):
+        verdict = "not testable here"
+    elif worst <= ELASTIC_GAMMA[0] and broken == 0:
+        verdict = "reproduced"
+    elif worst <= ELASTIC_GAMMA[1]:
+        verdict = "partly reproduced"
+    else:
+        verdict = "not reproduced"
+    out.append({
+        "claim": "Elastic regime first: at small displacement the load's work is all stored, Gamma ~ 0, "
+                 "no bond breaks (Figs. 20, 22)",
+        "study": "'for small, elastic deformations ... Gamma vanishes'; 'no particle bond breaking'",
+        "ours": f"largest |Gamma|/W at d = {ELASTIC_CHECK} d_c over the runs: {worst:.2e}; bonds broken there: "
+                f"at most {broken}",
+        "verdict": verdict,
+        "note": f"figure {fig22}; reproduced if |Gamma|/W <= {ELASTIC_GAMMA[0]} and no break, partly if "
+                f"<= {ELASTIC_GAMMA[1]}",
+    })
+    passes = [r for r in ok if r["gamma_dc_over_W"] >= NONELASTIC
+              and r["gamma_drawdown_over_gamma_dc"] <= MONOTONE]
+    out.append({
+        "claim": "Gamma grows monotonically with displacement before failure (non-elastic transfer, Fig. 22)",
+        "study": "'At the intermediate loading stage a monotonic increase of Gamma'",
+        "ours": "Gamma(d_c)/W(d_c) " + ", ".join(f"{r['gamma_dc_over_W']:.3f}" for r in ok)
+                + "; largest fall below its running maximum / Gamma(d_c) "
+                + ", ".join(f"{r['gamma_drawdown_over_gamma_dc']:.3f}" for r in ok)
+                + f" (Rmax/Rmin ascending); {len(passes)} of {n} runs pass",
+        "verdict": ("not testable here" if n == 0 else "reproduced" if len(passes) == n
+                    else "partly reproduced" if 2 * len(passes) >= n else "not reproduced"),
+        "note": f"figure {fig22}; a run passes if Gamma(d_c)/W(d_c) >= {NONELASTIC} and the fall on "
+                f"[{ELASTIC_CHECK} d_c, d_c] is <= {MONOTONE} Gamma(d_c)",
+    })
+    expo = np.array([r["epot_exponent"] for r in ok])
+    finite = expo[np.isfinite(expo)]
+    if len(finite) == 0:
+        verdict = "not testable here"
+    elif np.all((finite >= EXPONENT[0][0]) & (finite <= EXPONENT[0][1])):
+        verdict = "reproduced"
+    elif np.all((finite >= EXPONENT[1][0]) & (finite <= EXPONENT[1][1])):
+        verdict = "partly reproduced"
+    else:
+        verdict = "not reproduced"
+    out.append({
+        "claim": "The potential energy grows as the square of the displacement at small and intermediate "
+                 "loads (Fig. 21)",
+        "study": "'a change in the total potential energy should be proportional to the squared sample "
+                 "deformation. Such a behavior is indeed visible'",
+        "ours": "log-log slope of Epot vs d on [0.2, 0.8] d_c: " + ", ".join(f"{e:.2f}" for e in expo)
+                + " (Rmax/Rmin ascending)",
+        "verdict": verdict,
+        "note": f"figure {fig21}; reproduced if every slope is in {list(EXPONENT[0])}, partly if in "
+                f"{list(EXPONENT[1])}",
+    })
+    band = np.array([r["breaks_in_band"] for r in ok])
+    sites = "; ".join(f"{r['run_id']}: {r['nucleation_site']} (r/R {r['nucleation_r_over_R']:.2f}, "
+                      f"|y|/R {r['nucleation_absy_over_R']:.2f})" for r in ok)
+    out.append({
+        "claim": "A main tensile crack splits the disc along the loading diameter (Figs. 16, 17)",
+        "study": "Fig. 17: 'the creation of a tensile crack ... in the middle of the sample'; the study "
+                 "discusses centre vs near-surface nucleation (Hudson et al. 1972) without a number",
+        "ours": "share of broken bonds within |x| < R/4 of the loading diameter: "
+                + ", ".join(f"{b:.2f}" for b in band)
+                + f" (uniform scatter: {band_area_fraction():.2f}); first 1 % of breaks: " + sites,
+        "verdict": ("not testable here" if n == 0 else "reproduced" if np.all(band >= BAND_SHARE)
+                    else "partly reproduced" if np.any(band >= BAND_SHARE) else "not reproduced"),
+        "note": f"figure {fig17}; reproduced if every run has >= {BAND_SHARE} of its breaks in the band",
+    })
+    return out
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("records", nargs="+")
+    for path in parser.parse_args().records:
+        r = analyse(path)
+        print(f"{r['run_id']}: Rmax/Rmin {r['rmax_over_rmin']:.3g}, {r['particles']} particles, "
+              f"Pmax {r['Pmax_N']:.4g} N at d_c {r['d_c_m']:.4g} m, sigma_t {r['sigma_t_Pa']:.4g} Pa, "
+              f"Epot(d_c) {r['Epot_dc_J']:.4g} J, {r['status']}: {r['stop_reason']}")
+
+
+if __name__ == "__main__":
+    main()

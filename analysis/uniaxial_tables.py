@@ -1,0 +1,292 @@
+"""Uniaxial compression tables, claims and figures beside the study's Tables 2, 4, 6 and 7.
+
+    python -m analysis.uniaxial_tables --records results/runs/uniaxial_compression/*.h5 \
+        --reference reference --tables results/tables --figures results/figures
+
+Writes uniaxial_micro_macro.{csv,md}, uniaxial_energy_shares.{csv,md}, uniaxial_claims.csv and the
+figures uniaxial_stress_strain_{940,2260}.png, uniaxial_energy_shares.png,
+uniaxial_micro_vs_macro_young.png. Unstable runs are listed but never enter a fit or a claim.
+"""
+import argparse
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from analysis import uniaxial  # noqa: E402
+from analysis.records import read_record  # noqa: E402
+from analysis.tables import claims_frame, save_figure, write_table  # noqa: E402
+
+MPA, GPA = 1e6, 1e9
+
+
+def study_tables(reference):
+    """The study's Tables 2+4 (micro/macro), 6 (potential shares) and 7 (kinetic shares), keyed by set_id."""
+    macro = pd.concat([pd.read_csv(os.path.join(reference, f))
+                       for f in ("table2_uniaxial_micro_macro_940.csv", "table4_uniaxial_micro_macro_2260.csv")])
+    key = lambda d: "d" + d.density_kg_m3.astype(int).astype(str) + "_t" + d.test.astype(int).map("{:02d}".format)  # noqa: E731
+    macro["set_id"] = key(macro)
+    potential = pd.read_csv(os.path.join(reference, "table6_uniaxial_potential_energy_shares.csv"))
+    potential["set_id"] = key(potential)
+    kinetic = pd.read_csv(os.path.join(reference, "table7_uniaxial_kinetic_energy_shares.csv"))
+    kinetic["set_id"] = key(kinetic)
+    return macro.set_index("set_id"), potential.set_index("set_id"), kinetic.set_index("set_id")
+
+
+def micro_macro_table(results, macro_ref, broke_ref):
+    rows = []
+    for r in results:
+        ref = macro_ref.loc[r["set_id"]] if r["set_id"] in macro_ref.index else None
+        stable = r["status"] == "ok"
+        ours_e = r.get("macro_young_Pa", np.nan) / GPA if stable else np.nan
+        ours_nu = r.get("macro_poisson", np.nan) if stable else np.nan
+        micro_e_gpa = r["micro_young_Pa"] / GPA
+        rows.append({
+            "set_id": r["set_id"],
+            "density_kg_m3": r["density"],
+            "micro_young_GPa": micro_e_gpa,
+            "micro_poisson": r["micro_poisson"],
+            "cohesion_MPa": r["cohesion_Pa"] / MPA,
+            "tan_angle": r["tan_angle"],
+            "macro_young_GPa": ours_e,
+            "study_macro_young_GPa": ref.macro_young_GPa if ref is not None else np.nan,
+            "macro_over_micro_young": ours_e / micro_e_gpa,
+            "study_macro_over_micro_young": (ref.macro_young_GPa / micro_e_gpa) if ref is not None else np.nan,
+            "macro_poisson": ours_nu,
+            "study_macro_poisson": ref.macro_poisson if ref is not None else np.nan,
+            "macro_young_platen_GPa": r.get("macro_young_platen_Pa", np.nan) / GPA if stable else np.nan,
+            "fit_r2": r.get("macro_young_fit_r2", np.nan),
+            "peak_stress_MPa": r.get("peak_stress_Pa", np.nan) / MPA if stable else np.nan,
+            "strain_at_peak": r.get("strain_at_peak", np.nan) if stable else np.nan,
+            "broke": r["broke"] if stable else "unstable",
+            "study_broke": r["set_id"] in broke_ref,
+            "status": r["status"],
+            "stop_reason": r["stop_reason"],
+            "particles": r["particles"],
+            "steps": r["steps"],
+            "dt_s": r["dt"],
+            "dt_limited_by": r["dt_limited_by"],
+            "dt_over_eq21": r["dt"] / r["dt_bound_eq21"],
+            "velocity_over_c": r["velocity_over_c"],
+            "wave_transits_to_peak": r["wave_transits_to_peak"],
+            "wall_seconds": r["wall_seconds"],
+        })
+    return pd.DataFrame(rows)
+
+
+def energy_table(results, potential_ref, kinetic_ref):
+    """Shares for the samples that broke here or in the study, ours beside the study's."""
+    columns = [("bending", "E_bending", "bending_pct"), ("normal", "E_normal", "normal_pct"),
+               ("shear", "E_shear", "shearing_pct"), ("twisting", "E_twisting", "twisting_pct"),
+               ("kinetic_linear", "Ek_linear", "linear_pct"), ("kinetic_rotational", "Ek_rotational", "rotational_pct")]
+    rows = []
+    for r in results:
+        in_study = r["set_id"] in potential_ref.index
+        ours = r["status"] == "ok" and r["broke"]
+        if not (ours or in_study):
+            continue
+        row = {"set_id": r["set_id"], "broke": r["broke"] if r["status"] == "ok" else "unstable",
+               "study_broke": in_study, "cohesion_MPa": r["cohesion_Pa"] / MPA}
+        for name, ours_key, study_key in columns:
+            row[f"{name}_pct"] = r.get(f"share_{ours_key}", np.nan) if ours else np.nan
+            ref = potential_ref if study_key in potential_ref.columns else kinetic_ref
+            row[f"study_{name}_pct"] = ref.loc[r["set_id"], study_key] if r["set_id"] in ref.index else np.nan
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def loglog_slope(frame, x, y):
+    data = frame[[x, y]].replace([np.inf, -np.inf], np.nan).dropna()
+    data = data[(data[x] > 0) & (data[y] > 0)]
+    if data[x].nunique() < 2:
+        return np.nan, np.nan
+    slope, _, r2 = uniaxial.linear_fit(np.log10(data[x]), np.log10(data[y]))
+    return slope, r2
+
+
+def paired_effect(frame, vary, fixed, value):
+    """Relative change of `value` across sets that differ only in `vary` (pairs of equal `fixed`)."""
+    effects = []
+    data = frame.dropna(subset=[value])
+    for _, group in data.groupby(fixed):
+        if group[vary].nunique() < 2:
+            continue
+        ordered = group.sort_values(vary)
+        values = ordered[value].to_numpy()
+        effects.append((ordered.set_id.tolist(), ordered[vary].tolist(), values))
+    return effects
+
+
+def claims(micro_macro, energy):
+    ok = micro_macro[micro_macro.status == "ok"]
+    rows = []
+
+    slope, r2 = loglog_slope(ok, "micro_young_GPa", "macro_young_GPa")
+    s_slope, s_r2 = loglog_slope(micro_macro, "micro_young_GPa", "study_macro_young_GPa")
+    ratio = ok.macro_over_micro_young.median()
+    study_ratio = micro_macro.study_macro_over_micro_young.median()
+    rows.append({
+        "claim": "macro Young's modulus is proportional to micro Young's modulus",
+        "study": f"log-log slope {s_slope:.3f} (R^2 {s_r2:.3f}) over its sets",
+        "ours": f"log-log slope {slope:.3f} (R^2 {r2:.3f}) over {len(ok)} stable sets",
+        "verdict": "reproduced" if abs(slope - 1) < 0.05 and r2 > 0.98 else "not reproduced",
+        "note": "proportional read as a log-log slope within 0.05 of 1 with R^2 > 0.98",
+    })
+    rows.append({
+        "claim": "(constant of that proportionality) macro E / micro E",
+        "study": f"median {study_ratio:.2f}",
+        "ours": f"median {ratio:.2f}",
+        "verdict": "reproduced" if abs(ratio / study_ratio - 1) < 0.2 else "not reproduced",
+        "note": "a bonded sphere pack in SI is softer than its bonds (here below 1); the study's ratio near 5 "
+                "at every E and density points to a unit factor in its micro or macro E (README)",
+    })
+
+    cohesion_effects = paired_effect(ok, "cohesion_MPa", ["density_kg_m3", "micro_young_GPa", "micro_poisson",
+                                                          "tan_angle"], "macro_young_GPa")
+    spreads = [float(np.ptp(v) / np.mean(v)) for _, _, v in cohesion_effects]
+    worst = max(spreads) if spreads else np.nan
+    rows.append({
+        "claim": "cohesion leaves macro Young's modulus unchanged (other micro parameters fixed)",
+        "study": "equal E for Tests 1/2 and 3/4 (940); at most 2 % apart in the other pairs",
+        "ours": f"{len(spreads)} groups; largest relative spread of macro E {100 * worst:.1f} %",
+        "verdict": ("reproduced" if worst < 0.05 else "not reproduced") if spreads else "not testable here",
+        "note": "macro E is fitted at 10-50 % of the peak stress, before significant breakage",
+    })
+
+    nu_effects = paired_effect(ok, "micro_poisson", ["density_kg_m3", "micro_young_GPa", "cohesion_MPa",
+                                                     "tan_angle"], "macro_young_GPa")
+    decreasing = [bool(np.all(np.diff(v) < 0)) for _, _, v in nu_effects]
+    rows.append({
+        "claim": "lower micro Poisson's ratio gives higher macro Young's modulus",
+        "study": "e.g. 940 Tests 13 (nu 0.25) 492 GPa vs 15 (nu 0.34) 480 GPa; Tests 17/16/14",
+        "ours": f"{sum(decreasing)} of {len(decreasing)} groups with macro E falling as micro nu rises: "
+                + "; ".join(f"{'/'.join(ids)}: " + "/".join(f"{x:.3g}" for x in v) for ids, _, v in nu_effects),
+        "verdict": ("reproduced" if all(decreasing) else "partly reproduced" if any(decreasing) else "not reproduced")
+        if decreasing else "not testable here",
+        "note": "",
+    })
+
+    broken = energy[energy.broke == True]  # noqa: E712
+    if len(broken):
+        mean = {k: broken[f"{k}_pct"].mean() for k in ("normal", "shear", "bending", "twisting")}
+        study = {k: energy[f"study_{k}_pct"].mean() for k in ("normal", "shear", "bending", "twisting")}
+        order = mean["normal"] > mean["shear"] > max(mean["bending"], mean["twisting"])
+        gap = mean["shear"] / max(mean["bending"], mean["twisting"])
+        rows.append({
+            "claim": "potential energy in the breaking range: normal > shear >> bending, twisting",
+            "study": "normal {normal:.1f} %, shear {shear:.1f} %, bending {bending:.1f} %, twisting {twisting:.1f} % "
+                     "(mean over its broken samples)".format(**study),
+            "ours": "normal {normal:.1f} %, shear {shear:.1f} %, bending {bending:.1f} %, twisting {twisting:.1f} % "
+                    "(mean over {n} broken samples)".format(n=len(broken), **mean),
+            "verdict": ("reproduced" if order and gap > 5 else "partly reproduced" if order else "not reproduced"),
+            "note": f"shear / max(bending, twisting) = {gap:.1f} here ('>>' read as more than 5x)",
+        })
+        linear = broken["kinetic_linear_pct"]
+        study_linear = energy["study_kinetic_linear_pct"].dropna()
+        high_c = broken[broken.cohesion_MPa >= 1e4].kinetic_linear_pct.mean()
+        low_c = broken[broken.cohesion_MPa < 1e4].kinetic_linear_pct.mean()
+        rows.append({
+            "claim": "linear kinetic energy dominates; two groups near 80/20 and 94/6 set by cohesion",
+            "study": f"linear share {study_linear.min():.0f}-{study_linear.max():.0f} % (Test 1 at 940: 3.8 %); "
+                     "cohesion 10^4 sets mostly near 80 %, cohesion <= 10^3 near 94 %",
+            "ours": f"linear share {linear.min():.1f}-{linear.max():.1f} % (mean {linear.mean():.1f} %); "
+                    f"cohesion >= 10^4 MPa: {high_c:.1f} %, < 10^4 MPa: {low_c:.1f} %",
+            "verdict": ("reproduced" if linear.min() > 50 and high_c < low_c - 5 else
+                        "partly reproduced" if linear.min() > 50 else "not reproduced"),
+            "note": "the dominance part holds if every broken sample has > 50 % linear; the cohesion grouping "
+                    "needs the high-cohesion mean at least 5 points lower",
+        })
+    agree = (micro_macro.broke.astype(str) == micro_macro.study_broke.astype(str)).sum()
+    rows.append({
+        "claim": "which samples break within the study's loading (its Tables 3 and 5)",
+        "study": f"{int(micro_macro.study_broke.sum())} of {len(micro_macro)} sets broke",
+        "ours": f"{int((micro_macro.broke == True).sum())} broke; same outcome as the study for {agree} of "  # noqa: E712
+                f"{len(micro_macro)} sets",
+        "verdict": "reproduced" if agree == len(micro_macro) else "partly reproduced" if agree else "not reproduced",
+        "note": "the strain cap (5 %) is the study's total platen travel; a set that has not failed by then "
+                "counts as not broken, as in the study's limited simulation time",
+    })
+    return claims_frame(rows)
+
+
+def plot_stress_strain(records, density, path):
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for rec in records:
+        if rec.params.get("density") == density and rec.stable and rec.attrs["stop_reason"].startswith("failure"):
+            ax.plot(100 * rec.series.strain_axial, rec.series.stress_axial / MPA, label=rec.params["set_id"])
+    ax.set_xlabel("axial strain [%]")
+    ax.set_ylabel("axial stress [MPa]")
+    ax.set_title(f"Broken samples, density {density:g} kg/m3 (study Table {3 if density == 940 else 5})")
+    if ax.lines:
+        ax.legend(fontsize=7, ncol=2)
+    else:
+        ax.text(0.5, 0.5, "no sample broke", transform=ax.transAxes, ha="center")
+    save_figure(fig, path)
+    plt.close(fig)
+
+
+def plot_energy(energy, path):
+    fig, axes = plt.subplots(2, 1, figsize=(10, 7), sharex=True)
+    data = energy.reset_index(drop=True)
+    x = np.arange(len(data))
+    for ax, kinds, title in ((axes[0], ("normal", "shear", "bending", "twisting"), "potential (study Fig. 13)"),
+                             (axes[1], ("kinetic_linear", "kinetic_rotational"), "kinetic (study Fig. 14)")):
+        width = 0.8 / (2 * len(kinds))
+        for k, kind in enumerate(kinds):
+            ax.bar(x + (2 * k) * width, data[f"{kind}_pct"], width, label=f"{kind} (YADE)")
+            ax.bar(x + (2 * k + 1) * width, data[f"study_{kind}_pct"], width, label=f"{kind} (study)", alpha=0.5)
+        ax.set_ylabel("share [%]")
+        ax.set_title(f"Energy shares in the breaking range: {title}")
+        ax.legend(fontsize=7, ncol=4)
+    axes[1].set_xticks(x + 0.4)
+    axes[1].set_xticklabels(data.set_id, rotation=90, fontsize=7)
+    save_figure(fig, path)
+    plt.close(fig)
+
+
+def plot_young(micro_macro, path):
+    fig, ax = plt.subplots(figsize=(5.5, 4.5))
+    for density, marker in ((940, "o"), (2260, "s")):
+        d = micro_macro[micro_macro.density_kg_m3 == density]
+        ax.loglog(d.micro_young_GPa, d.macro_young_GPa, marker, label=f"YADE, {density} kg/m3")
+        ax.loglog(d.micro_young_GPa, d.study_macro_young_GPa, marker, mfc="none", label=f"study, {density} kg/m3")
+    e = np.array([micro_macro.micro_young_GPa.min(), micro_macro.micro_young_GPa.max()])
+    ax.loglog(e, e, "k:", label="macro = micro")
+    ax.set_xlabel("micro (bond) Young's modulus [GPa]")
+    ax.set_ylabel("macro Young's modulus [GPa]")
+    ax.legend(fontsize=7)
+    save_figure(fig, path)
+    plt.close(fig)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--records", nargs="+", required=True)
+    parser.add_argument("--reference", required=True)
+    parser.add_argument("--tables", required=True)
+    parser.add_argument("--figures", required=True)
+    args = parser.parse_args()
+
+    macro_ref, potential_ref, kinetic_ref = study_tables(args.reference)
+    results = [uniaxial.analyse(p) for p in args.records]
+    micro_macro = micro_macro_table(results, macro_ref, set(potential_ref.index))
+    energy = energy_table(results, potential_ref, kinetic_ref)
+    write_table(micro_macro, f"{args.tables}/uniaxial_micro_macro.csv", f"{args.tables}/uniaxial_micro_macro.md")
+    write_table(energy, f"{args.tables}/uniaxial_energy_shares.csv", f"{args.tables}/uniaxial_energy_shares.md")
+    write_table(claims(micro_macro, energy), f"{args.tables}/uniaxial_claims.csv")
+
+    records = [read_record(p) for p in args.records]
+    for density in (940, 2260):
+        plot_stress_strain(records, density, f"{args.figures}/uniaxial_stress_strain_{density}.png")
+    plot_energy(energy, f"{args.figures}/uniaxial_energy_shares.png")
+    plot_young(micro_macro, f"{args.figures}/uniaxial_micro_vs_macro_young.png")
+    print(micro_macro[["set_id", "macro_young_GPa", "study_macro_young_GPa", "macro_poisson", "broke",
+                       "study_broke", "status"]].to_string())
+
+
+if __name__ == "__main__":
+    main()

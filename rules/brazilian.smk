@@ -1,0 +1,49 @@
+rule brazilian_run:
+    # One disc of the Rmin set split between two plates (study Section 4.3, Table 8).
+    input:
+        packing=brazilian_packing,
+    output:
+        record=f"{RESULTS}/runs/brazilian/{{run_id}}.h5",
+    params:
+        run=brazilian_run_params,
+    log:
+        f"{RESULTS}/logs/brazilian/{{run_id}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/brazilian/{{run_id}}.tsv"
+    wildcard_constraints:
+        run_id="|".join(BRAZILIAN_RUNS) if BRAZILIAN_RUNS else "no_brazilian_runs",
+    threads: 1
+    resources:
+        **resources_for("brazilian_run"),
+    shell:
+        "{YADE} -n -j{threads} -x yade_scripts/brazilian.py --packing {input.packing}"
+        " --params {params.run:q} --out {output.record} > {log} 2>&1"
+
+
+rule brazilian_tables:
+    # Scaling table (Pmax, d_c, Epot(d_c), sigma_t, nucleation site per Rmin), claims and Figs. 17, 19-23.
+    input:
+        records=brazilian_records(),
+    output:
+        scaling=f"{RESULTS}/tables/brazilian_scaling.csv",
+        scaling_md=f"{RESULTS}/tables/brazilian_scaling.md",
+        claims=f"{RESULTS}/tables/brazilian_claims.csv",
+        load_figure=f"{RESULTS}/figures/brazilian_load_displacement.png",
+        bonds_figure=f"{RESULTS}/figures/brazilian_broken_bonds.png",
+        energy_figure=f"{RESULTS}/figures/brazilian_energies.png",
+        gamma_figure=f"{RESULTS}/figures/brazilian_gamma.png",
+        scaling_figure=f"{RESULTS}/figures/brazilian_scaling.png",
+        disc_figure=f"{RESULTS}/figures/brazilian_broken_disc.png",
+    params:
+        python=PYTHON,
+        tables=lambda wildcards, output: os.path.dirname(output.scaling),
+        figures=lambda wildcards, output: os.path.dirname(output.load_figure),
+    log:
+        f"{RESULTS}/logs/brazilian_tables.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/brazilian_tables.tsv"
+    resources:
+        **resources_for("tables"),
+    shell:
+        "{params.python} -m analysis.brazilian_tables --records {input.records}"
+        " --tables {params.tables} --figures {params.figures} > {log} 2>&1"

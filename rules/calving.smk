@@ -1,0 +1,73 @@
+rule calving_settle:
+    # The water settled under gravity in its tank before any ice is placed; cached like a packing.
+    input:
+        packing=packing_file(config["calving"]["water_packing"]) if scene_enabled("calving") else [],
+    output:
+        settled=calving_water_settled() if scene_enabled("calving") else [],
+    params:
+        run=calving_settle_params,
+    log:
+        f"{RESULTS}/logs/calving/settle.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/calving/settle.tsv"
+    threads: 1
+    resources:
+        **resources_for("calving_settle"),
+    shell:
+        "{YADE} -n -j{threads} -x yade_scripts/calving_settle.py --packing {input.packing}"
+        " --params {params.run:q} --out {output.settled} > {log} 2>&1"
+
+
+rule calving_run:
+    # One scenario (fall height x overhang): break-off, fall, impact, receivers in water and ice.
+    input:
+        ice=packing_file(config["calving"]["ice_packing"]) if scene_enabled("calving") else [],
+        water=calving_water_settled() if scene_enabled("calving") else [],
+    output:
+        record=f"{RESULTS}/runs/calving/{{scenario}}.h5",
+    wildcard_constraints:
+        scenario=r"h[0-9.]+_L[0-9.]+",
+    params:
+        run=calving_run_params,
+    log:
+        f"{RESULTS}/logs/calving/{{scenario}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/calving/{{scenario}}.tsv"
+    threads: 1
+    resources:
+        **resources_for("calving_run"),
+    shell:
+        "{YADE} -n -j{threads} -x yade_scripts/calving.py --ice {input.ice} --water {input.water}"
+        " --params {params.run:q} --out {output.record} > {log} 2>&1"
+
+
+rule calving_tables:
+    # Receiver table beside the study's Tables 14 and 15, impact times, claims, seismograms and snapshots.
+    input:
+        records=calving_records(),
+        table14=f"{config['reference_dir']}/table14_calving_water_receivers.csv",
+        table15=f"{config['reference_dir']}/table15_calving_glacier_receivers.csv",
+    output:
+        receivers=f"{RESULTS}/tables/calving_receivers.csv",
+        receivers_md=f"{RESULTS}/tables/calving_receivers.md",
+        impact=f"{RESULTS}/tables/calving_impact.csv",
+        impact_md=f"{RESULTS}/tables/calving_impact.md",
+        claims=f"{RESULTS}/tables/calving_claims.csv",
+        figures=calving_figures(),
+    params:
+        reference=config["reference_dir"],
+        tables=f"{RESULTS}/tables",
+        figures=f"{RESULTS}/figures",
+        main_event_fraction=config["calving"]["analysis"]["main_event_fraction"] if scene_enabled("calving") else 0,
+        onset_threshold=(config["calving"]["analysis"]["onset_threshold_g"] * config["calving"]["gravity"]
+                         if scene_enabled("calving") else 0),
+    log:
+        f"{RESULTS}/logs/calving_tables.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/calving_tables.tsv"
+    resources:
+        **resources_for("tables"),
+    shell:
+        "{PYTHON} -m analysis.calving_tables --records {input.records} --reference {params.reference}"
+        " --tables {params.tables} --figures {params.figures}"
+        " --main-event-fraction {params.main_event_fraction} --onset-threshold {params.onset_threshold} > {log} 2>&1"

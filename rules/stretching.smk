@@ -1,0 +1,45 @@
+rule stretching_run:
+    # One model of Table 10 pulled at one clamp velocity until the plate splits (docs/stretching.md).
+    input:
+        packing=packing_file(config["stretching"]["packing"]) if scene_enabled("stretching") else [],
+    output:
+        record=f"{RESULTS}/runs/stretching/{{model}}_v{{vlabel}}.h5",
+    wildcard_constraints:
+        model="[A-Za-z0-9]+",
+        vlabel="[0-9.]+",
+    params:
+        run=stretching_run_params,
+        yade=YADE,
+    log:
+        f"{RESULTS}/logs/stretching/{{model}}_v{{vlabel}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/stretching/{{model}}_v{{vlabel}}.tsv"
+    threads: 1
+    resources:
+        **resources_for("stretching_run"),
+    shell:
+        "{params.yade} -n -j{threads} -x yade_scripts/stretching.py --packing {input.packing}"
+        " --params {params.run:q} --out {output.record} > {log} 2>&1"
+
+
+rule stretching_tables:
+    # Tables 10-12 analogs and the Section 4.4.3 claims beside the study's numbers, and Figs. 32-46 analogs.
+    input:
+        records=stretching_records(),
+    output:
+        stretching_outputs(),
+    params:
+        reference=config["reference_dir"],
+        tables=lambda wildcards, output: os.path.dirname(output[0]),
+        figures=lambda wildcards, output: os.path.dirname(output[-1]),
+        analysis=stretching_analysis_params,
+        python=PYTHON,
+    log:
+        f"{RESULTS}/logs/stretching_tables.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/stretching_tables.tsv"
+    resources:
+        **resources_for("tables"),
+    shell:
+        "{params.python} -m analysis.stretching_tables --records {input.records} --reference {params.reference}"
+        " --tables {params.tables} --figures {params.figures} --analysis {params.analysis:q} > {log} 2>&1"

@@ -1,0 +1,82 @@
+"""Bad config fails before any simulation, with a message naming the key and the allowed range."""
+import copy
+import os
+
+import pytest
+import yaml
+from snakemake.utils import update_config
+
+from analysis.config_check import ConfigError, validate_config
+from conftest import ROOT, snakemake
+
+SCHEMA = os.path.join(ROOT, "config", "schema.yaml")
+
+
+@pytest.fixture
+def config():
+    with open(os.path.join(ROOT, "config", "config.yaml")) as f:
+        return yaml.safe_load(f)
+
+
+def error_of(config):
+    with pytest.raises(ConfigError) as info:
+        validate_config(config, SCHEMA, ROOT)
+    return str(info.value)
+
+
+def test_default_and_smoke_configs_are_valid(config):
+    validate_config(config, SCHEMA, ROOT)
+    with open(os.path.join(ROOT, "config", "smoke.yaml")) as f:
+        smoke = yaml.safe_load(f)
+    merged = copy.deepcopy(config)
+    update_config(merged, smoke)  # the recursive merge Snakemake applies to --configfile
+    validate_config(merged, SCHEMA, ROOT)
+
+
+def test_poisson_outside_range_names_key_and_range(config, tmp_path):
+    table = tmp_path / "sets.csv"
+    table.write_text("set_id,density_kg_m3,micro_young,micro_poisson,micro_cohesion,tan_angle\n"
+                     "bad,2260,1e5,0.6,100,1.0\n")
+    config["uniaxial_compression"]["parameter_sets"] = str(table)
+    message = error_of(config)
+    assert "uniaxial_compression.parameter_sets" in message and "micro_poisson" in message
+    assert "0.6" in message and "(-1, 0.5]" in message
+
+
+def test_negative_radius_range(config):
+    config["packings"]["uniaxial_cylinder"]["radius_range"] = [-1e-3, 3e-3]
+    message = error_of(config)
+    assert "packings.uniaxial_cylinder.radius_range" in message and "outside the allowed range (0, inf)" in message
+
+
+def test_inverted_radius_range(config):
+    config["packings"]["uniaxial_cylinder"]["radius_range"] = [3e-3, 1e-3]
+    message = error_of(config)
+    assert "packings.uniaxial_cylinder.radius_range" in message and "0 < rmin <= rmax" in message
+
+
+def test_unknown_scene(config):
+    config["scenes"] = ["uniaxial_compression", "triaxial"]
+    message = error_of(config)
+    assert "scenes.1" in message and "'triaxial'" in message and "one of" in message
+
+
+def test_missing_key(config):
+    del config["uniaxial_compression"]["dt_fraction"]
+    message = error_of(config)
+    assert "uniaxial_compression.dt_fraction" in message and "missing" in message
+
+
+def test_dt_fraction_range(config):
+    config["uniaxial_compression"]["dt_fraction"] = 1.5
+    message = error_of(config)
+    assert "uniaxial_compression.dt_fraction" in message and "(0, 1]" in message
+
+
+def test_snakemake_refuses_bad_config_before_any_job(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("results_dir: %s\nuniaxial_compression:\n  dt_fraction: -0.5\n" % (tmp_path / "res"))
+    proc = snakemake("--cores", "1", "--configfile", str(bad), check=False)
+    assert proc.returncode != 0
+    assert "uniaxial_compression.dt_fraction" in proc.stdout and "(0, 1]" in proc.stdout
+    assert not (tmp_path / "res").exists()  # nothing ran, nothing was written

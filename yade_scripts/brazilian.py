@@ -1,0 +1,180 @@
+"""Brazilian disc test: a bonded disc split between two rigid plates (study Section 4.3, Table 8).
+
+    yade -n -j1 -x yade_scripts/brazilian.py --packing P.h5 --params RUN.json --out R.h5
+
+The disc is a short cylinder packing (axis z, radius R, thickness t). It is loaded diametrically
+along y between two frictionless rigid plates (YADE walls): the lower one fixed, the upper one moving
+down at v = velocity_over_c * sqrt(E/rho), ramped over `ramp_transits` P-wave transits of the
+diameter. No gravity. The run stops when the load on the upper plate has fallen below
+`stop_drop_fraction` of its peak (after the ramp), at the displacement cap (`displacement_cap` x D),
+or when the watchdog sees a numerical blow-up.
+
+Recorded per interval (what the Brazilian tables use): plate displacement, load on the upper plate
+(and on the lower one, for the quasi-static check), broken bonds, kinetic energy (linear, rotational),
+elastic energy in intact bonds, in frictional particle contacts and in plate contacts, the work W of
+the load and Gamma = W - (Ekin + Epot). Per break: step, displacement and the bond's midpoint
+relative to the disc centre (for the nucleation site). At the end: particle positions and broken-bond
+counts per particle (for the picture of the broken disc).
+"""
+import math
+import os
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
+import dem  # noqa: E402
+
+
+args, p = dem.parse_args(extra=["packing"])
+dem.install_signal_handlers()
+wall_start = time.time()
+centres, radii, packing = dem.load_packing(args.packing)
+if packing["shape"] != "cylinder":
+    raise SystemExit(f"the Brazilian disc needs a cylinder packing, got {packing['shape']}")
+disc_radius, thickness = packing["dims"]          # nominal disc: the container the packing grew in
+diameter = 2.0 * disc_radius
+centre = np.array([0.0, 0.0, 0.5 * thickness])    # make_packing: axis z, base at z = 0
+# Plates just touching the outermost spheres along y (the loading axis).
+y_low, y_high = (centres[:, 1] - radii).min(), (centres[:, 1] + radii).max()
+E, nu, rho = p["young_Pa"], p["poisson"], p["density"]
+timestep = dem.choose_time_step(rho, E, radii.min(), radii.max(), p["dt_fraction"], p["allow_dt_above_bound"])
+O.dt = timestep["dt"]
+
+# --- scene: bonded disc between two frictionless plates ------------------------------------------
+bonded = O.materials.append(dem.cohesive_material(E, nu, rho, p["friction"]))
+plates = O.materials.append(dem.wall_material(p["plate_young_factor"] * E, label="plates"))
+for c, r in zip(centres, radii):
+    O.bodies.append(utils.sphere(tuple(c), float(r), material=bonded))
+n_particles = len(radii)
+bottom = O.bodies.append(utils.wall((0, y_low, 0), axis=1, sense=1, material=plates))
+top = O.bodies.append(utils.wall((0, y_high, 0), axis=1, sense=-1, material=plates))
+O.engines = dem.cohesive_engines(p["bond_detection_factor"], p["damping"],
+                                 extra_bound=[Bo1_Wall_Aabb()], extra_geom=[Ig2_Wall_Sphere_ScGeom()])
+O.trackEnergy = True
+bonds_initial = dem.bond_packing(E, nu, p["cohesion_Pa"], p["tan_angle"], p["criterion"])
+timestep = dem.apply_network_bound(timestep)
+book = dem.BondBook(E, nu, p["cohesion_Pa"], p["tan_angle"], p["friction"], p["criterion"])
+if p["criterion"] == "eq17":
+    dem.add_python_engine("bond_book", book, "check_eq17", p["eq17_every"])
+
+wave_speed = math.sqrt(E / rho)
+speed = p["velocity_over_c"] * wave_speed
+transit = diameter / wave_speed
+ramp_time = p["ramp_transits"] * transit
+ramp = dem.VelocityRamp([(top, (0, -speed, 0))], ramp_time)
+dem.add_python_engine("ramp", ramp, "apply", 10)
+ramp.apply()
+record_every = max(1, int(round(transit / O.dt / p["records_per_transit"])))
+
+# --- what is measured -----------------------------------------------------------------------------
+# Bonds intact at the last record; per break: step, displacement, bond midpoint relative to the centre.
+track = {"intact": {(i.id1, i.id2) for i in O.interactions if dem.is_bond(i)}, "breaks": [],
+         "broken_per_particle": [0] * n_particles}
+
+
+def find_breaks(displacement):
+    """Bonds intact at the last call and not now (broken, or their interaction deleted)."""
+    now = {(i.id1, i.id2) for i in O.interactions if dem.is_bond(i)}
+    for a, b in sorted(track["intact"] - now):
+        mid = 0.5 * (np.array(O.bodies[a].state.pos) + np.array(O.bodies[b].state.pos)) - centre
+        track["breaks"].append([O.iter, displacement, mid[0], mid[1], mid[2]])
+        track["broken_per_particle"][a] += 1
+        track["broken_per_particle"][b] += 1
+    track["intact"] = now
+
+
+def plate_energy():
+    """Elastic energy of the sphere-plate contacts (FrictPhys; frictionless, so normal only)."""
+    energy = 0.0
+    for w in (bottom, top):
+        for i in O.interactions.withBody(w):
+            if i.isReal:
+                energy += 0.5 * i.phys.normalForce.squaredNorm() / i.phys.kn
+    return energy
+
+
+work = {"W": 0.0, "f": O.forces.f(top), "x": O.bodies[top].state.pos}
+
+
+def sample():
+    f, x = O.forces.f(top), O.bodies[top].state.pos  # the lower plate does not move: no work
+    work["W"] -= 0.5 * (f + work["f"]).dot(x - work["x"])
+    work["f"], work["x"] = f, x
+    displacement = y_high - x[1]
+    energies = book.update()
+    if energies["bonds_intact"] < len(track["intact"]):
+        find_breaks(displacement)
+    kinetic = dem.kinetic_energies()
+    e_bond = energies["E_normal"] + energies["E_shear"] + energies["E_bending"] + energies["E_twisting"]
+    e_plate = plate_energy()
+    row = {
+        "step": O.iter, "time": O.time,
+        "displacement": displacement,
+        "load": f[1],                          # spheres push the upper plate up (+y): P > 0 in compression
+        "load_lower": -O.forces.f(bottom)[1],
+        "bonds_broken": bonds_initial - energies["bonds_intact"],
+        "Ek_linear": kinetic["Ek_linear"], "Ek_rotational": kinetic["Ek_rotational"],
+        "E_bond": e_bond, "E_contact": energies["E_contacts"], "E_plate": e_plate,
+        "W_external": work["W"],
+    }
+    row["Gamma"] = row["W_external"] - (row["Ek_linear"] + row["Ek_rotational"] + e_bond
+                                        + row["E_contact"] + e_plate)
+    record.add(**row)
+    return row
+
+
+record = dem.Record(["step", "time", "displacement", "load", "load_lower", "bonds_broken", "Ek_linear",
+                     "Ek_rotational", "E_bond", "E_contact", "E_plate", "W_external", "Gamma"])
+volume = math.pi * disc_radius ** 2 * thickness
+watchdog = dem.Watchdog(speed, energy_floor=0.5 * E * volume * 1e-12)
+strength = dem.PeakDrop(p["stop_drop_fraction"])
+ramp_displacement = 0.5 * speed * ramp_time
+cap = p["displacement_cap"] * diameter
+stops = [
+    watchdog.check,
+    lambda s: strength.check(s["load"]) if s["displacement"] > ramp_displacement else None,
+    lambda s: f"displacement cap {p['displacement_cap']} D" if s["displacement"] >= cap else None,
+]
+dem.log(f"brazilian {p['run_id']}: {n_particles} particles, {bonds_initial} bonds, D={diameter:.4g} m, "
+        f"t={thickness:.4g} m, " + dem.describe_time_step(timestep)
+        + f", v={speed:.3e} m/s (v/c={p['velocity_over_c']}), record every {record_every} steps")
+# Checkpoint and resume (config yade.checkpoint_minutes, off by default): the YADE scene and the Python state.
+checkpoint = dem.Checkpoint(args.out, args.checkpoint_minutes, p, inputs=[args.packing], started=wall_start,
+                            objects={"record": record, "book": book, "work": work, "strength": strength,
+                                     "ramp": ramp, "track": track})
+checkpoint.restore()
+reason, steps = dem.run_until(record_every, sample, stops, p["max_steps"], checkpoint=checkpoint)
+status = "unstable" if reason.startswith("unstable") else "ok"
+final = np.array([np.array(O.bodies[k].state.pos) - centre for k in range(n_particles)])
+record.write(args.out, dem.provenance(p, timestep, {
+    "scene": "brazilian",
+    "status": status,
+    "stop_reason": reason,
+    "steps": steps,
+    "wall_seconds": checkpoint.wall_seconds(),
+    "particles": n_particles,
+    "bonds_initial": bonds_initial,
+    "packing_file": os.path.abspath(args.packing),
+    "packing": packing,
+    "disc_diameter": diameter,
+    "disc_thickness": thickness,
+    "disc_extent_y": y_high - y_low,
+    "rmin": float(radii.min()),
+    "rmax": float(radii.max()),
+    "wave_speed": wave_speed,
+    "plate_speed": speed,
+    "velocity_over_c": p["velocity_over_c"],
+    "wave_transit_time": transit,
+    "ramp_time": ramp_time,
+    "record_every": record_every,
+    **checkpoint.provenance(),
+}), extra_datasets={
+    "breaks": np.array(track["breaks"], dtype=float).reshape(-1, 5),
+    "final_positions": final,
+    "radii": radii,
+    "broken_per_particle": np.array(track["broken_per_particle"], dtype=int),
+})
+checkpoint.discard()
+dem.log(f"done: {reason}; {steps} steps; {len(track['breaks'])} bonds broken; record {args.out}")

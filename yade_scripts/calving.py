@@ -1,0 +1,364 @@
+"""Glacier calving: a bonded ice block on a ledge whose overhang breaks off and falls into water
+(study Section 5.2-5.3, Table 13, Appendix B).
+
+    yade -n -j1 -x yade_scripts/calving.py --ice ICE_PACKING.h5 --water SETTLED_WATER.h5 \
+         --params RUN.json --out R.h5
+
+Geometry (Appendix B, in metres, the study's frame): the water tank spans x = -40 ... -5 m with its
+bottom at y = -20 m (left plane wall at x = -40, triangle-facet walls for the tank bottom and for the
+cliff face x = -5 m); the glacier rests on a facet ledge y = y_ledge from x = -5 to the right plane
+wall at x = 30 m. The ice is 10 m high; it reaches `overhang_m` (9, 10 or 11 m) beyond the cliff edge,
+which is the part that falls (volume overhang x 10 m x 2 m). The ledge is `height_m` above the settled
+water surface (the study's GenGeo script is the 10 m case: ledge at y = 10, water top at y = 0).
+
+Planar model: one layer of spheres in the mid-plane z = 1 m of the 2 m deep model, z translation and
+x, y rotations blocked (the front/back walls of the study then never touch a particle and are left out).
+
+Sequence: water settled beforehand (calving_settle.py, cached); ice bonded with the beam law (Eq. 17-19
+imposed on CohFrictPhys, dem.bond_packing); preload: under gravity, with the overhang resting on a
+temporary continuation of the ledge and local damping `preload.damping`, until everything is at rest;
+release (time origin of the record): the support is removed and damping set to `damping` (0: the
+study's viscous damping 0.002 1/s is negligible), so the overhang breaks off under its own weight
+from a main body already in equilibrium.
+Receivers (6 in the water, 4 in the main ice body, see calving_receivers.py) are sampled every
+`sample_steps`; with them the intact-bond count, the falling block's centroid, and contact with water.
+Stops `after_impact_s` after the block first touches the water, or if it has not broken off after
+`detach_timeout_s`, or at `max_time_s`, or when the watchdog sees a numerical blow-up.
+"""
+import math
+import os
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
+import dem  # noqa: E402
+from calving_receivers import Receivers, nearest  # noqa: E402
+
+args, p = dem.parse_args(extra=["ice", "water"])
+dem.install_signal_handlers()
+wall_start = time.time()
+geo = p["geometry"]
+ice_p, water_p = p["ice"], p["water"]
+edge_x, right_x, left_x, bottom_y = geo["ledge_edge_x"], geo["right_wall_x"], geo["left_wall_x"], geo["tank_bottom_y"]
+gravity = p["gravity"]
+
+# --- particles ---------------------------------------------------------------------------------------
+ice_c, ice_r, ice_pack = dem.load_packing(args.ice)
+water_c, water_r, water_attrs = dem.load_packing(args.water)
+if ice_pack.get("shape") != "slab":
+    raise SystemExit("the ice packing must be a slab (planar) packing")
+lx, ly, lz = ice_pack["dims"]
+if lx < right_x - edge_x + p["overhang_m"]:
+    raise SystemExit(f"ice packing {lx} m long is shorter than main body {right_x - edge_x} m + overhang {p['overhang_m']} m")
+surface_y = water_attrs["surface_y"]
+ledge_y = surface_y + p["height_m"]
+tip_x = edge_x - p["overhang_m"]
+ice_c = ice_c + np.array([right_x - lx, ledge_y, 0.0])  # right face on the right wall, bottom on the ledge
+keep = ice_c[:, 0] >= tip_x
+ice_c, ice_r = ice_c[keep], ice_r[keep]
+
+E_ice, nu = ice_p["young_Pa"], ice_p["poisson"]
+ice_mat = O.materials.append(dem.cohesive_material(E_ice, nu, ice_p["density"], ice_p["friction"], label="ice"))
+water_mat = O.materials.append(FrictMat(young=water_p["young_Pa"], poisson=water_p["ks_over_kn"],
+                                        density=water_p["density"], frictionAngle=math.atan(water_p["friction"]),
+                                        label="water"))
+wall_mat = O.materials.append(dem.wall_material(p["wall_young_Pa"]))
+
+
+def planar_sphere(c, r, mat):
+    b = utils.sphere(tuple(c), float(r), material=mat)
+    b.state.blockedDOFs = "zXY"
+    return O.bodies.append(b)
+
+
+ice_ids = [planar_sphere(c, r, ice_mat) for c, r in zip(ice_c, ice_r)]
+water_ids = [planar_sphere(c, r, water_mat) for c, r in zip(water_c, water_r)]
+water_set = set(water_ids)
+overhang_ids = [i for i, c in zip(ice_ids, ice_c) if c[0] < edge_x]
+main_ids = [i for i, c in zip(ice_ids, ice_c) if c[0] >= edge_x]
+
+# --- walls: planes at x = -40 and x = 30, facets for ledge, cliff face and tank bottom (Appendix B meshes)
+z0, z1 = 0.0, lz
+O.bodies.append(utils.wall((left_x, 0, 0), axis=0, sense=1, material=wall_mat))
+O.bodies.append(utils.wall((right_x, 0, 0), axis=0, sense=-1, material=wall_mat))
+
+
+def quad(a, b, c, d):
+    """Two triangles a-b-c, a-c-d (as the study's mesh files), one-sided walls, frictionless."""
+    return [utils.facet((a, b, c), material=wall_mat), utils.facet((a, c, d), material=wall_mat)]
+
+
+facets = (quad((edge_x, ledge_y, z0), (right_x, ledge_y, z0), (right_x, ledge_y, z1), (edge_x, ledge_y, z1))
+          + quad((edge_x, bottom_y, z0), (edge_x, bottom_y, z1), (left_x, bottom_y, z1), (left_x, bottom_y, z0))
+          + quad((edge_x, ledge_y, z0), (edge_x, ledge_y, z1), (edge_x, bottom_y, z1), (edge_x, bottom_y, z0)))
+O.bodies.append(facets)
+# Temporary support under the overhang (the ledge continued), removed at release.
+support = O.bodies.append(quad((tip_x - 1.0, ledge_y, z0), (edge_x, ledge_y, z0), (edge_x, ledge_y, z1),
+                               (tip_x - 1.0, ledge_y, z1)))
+
+# --- engines, bonds, time step -----------------------------------------------------------------------
+O.engines = dem.cohesive_engines(p["bond_detection_factor"], p["damping"],
+                                 extra_bound=[Bo1_Wall_Aabb(), Bo1_Facet_Aabb()],
+                                 extra_geom=[Ig2_Wall_Sphere_ScGeom(), Ig2_Facet_Sphere_ScGeom()])
+for e in O.engines:
+    if isinstance(e, NewtonIntegrator):
+        e.gravity = (0, -gravity, 0)
+ts_ice = dem.choose_time_step(ice_p["density"], E_ice, ice_r.min(), ice_r.max(), p["dt_fraction"],
+                              p["allow_dt_above_bound"])
+ts_water = dem.choose_time_step(water_p["density"], water_p["young_Pa"], water_r.min(), water_r.max(),
+                                p["dt_fraction"], p["allow_dt_above_bound"])
+timestep = dict(ts_ice if ts_ice["dt"] <= ts_water["dt"] else ts_water)
+timestep["dt_material"] = "ice" if ts_ice["dt"] <= ts_water["dt"] else "water"
+timestep["dt_water"] = ts_water["dt"]
+timestep["dt_ice"] = ts_ice["dt"]
+O.dt = timestep["dt"]
+bonds_initial = dem.bond_packing(E_ice, nu, ice_p["cohesion_Pa"], ice_p["tan_angle"], "yade")
+timestep = dem.apply_network_bound(timestep, p["allow_dt_above_bound"])
+book = dem.BondBook(E_ice, nu, ice_p["cohesion_Pa"], ice_p["tan_angle"], ice_p["friction"], "yade")
+bond_list = [i for i in O.interactions if dem.is_bond(i)]
+# Rattlers of the packing (ice particles without a single bond) are not part of the glacier: removed.
+bonded_ids = {i.id1 for i in bond_list} | {i.id2 for i in bond_list}
+rattlers = [i for i in ice_ids if i not in bonded_ids]
+for i in rattlers:
+    O.bodies.erase(i)
+ice_c = np.array([c for i, c in zip(ice_ids, ice_c) if i in bonded_ids])
+ice_ids = [i for i in ice_ids if i in bonded_ids]
+overhang_ids = [i for i in overhang_ids if i in bonded_ids]
+main_ids = [i for i in main_ids if i in bonded_ids]
+bonds = [i.phys for i in bond_list]  # the physics objects outlive an erased interaction (cohesionBroken stays)
+bond_pairs = [(i.id1, i.id2) for i in bond_list]
+
+# --- receivers -----------------------------------------------------------------------------------------
+sample_steps = max(1, int(round(1.0 / (p["sample_rate_hz"] * O.dt))))
+interval = sample_steps * O.dt
+names, ids, defs = [], [], []
+for rec in p["receivers"]["water"]:
+    target = (rec["x"], surface_y - rec["depth"])
+    names.append("water_" + rec["name"])
+    ids.append(nearest(water_ids, target))
+    defs.append({"name": rec["name"], "medium": "water", "target": target})
+for rec in p["receivers"]["ice"]:
+    target = (rec["x"], ledge_y + rec["height"])
+    names.append("ice_" + rec["name"])
+    ids.append(nearest(main_ids, target))
+    defs.append({"name": rec["name"], "medium": "ice", "target": target})
+for d, i in zip(defs, ids):
+    pos = O.bodies[i].state.pos
+    d.update({"id": i, "x0": pos[0], "y0": pos[1], "z0": pos[2], "radius": O.bodies[i].shape.radius,
+              "distance_to_target": math.hypot(pos[0] - d["target"][0], pos[1] - d["target"][1])})
+
+# --- preload: everything at rest under gravity, the overhang on its temporary support, damped -------------
+newton = [e for e in O.engines if isinstance(e, NewtonIntegrator)][0]
+newton.damping = p["preload"]["damping"]
+ek_scale = sum(O.bodies[i].state.mass for i in ice_ids + water_ids) * gravity * ly
+while True:
+    O.run(sample_steps, True)
+    ek = sum(0.5 * O.bodies[i].state.mass * O.bodies[i].state.vel.squaredNorm() for i in ice_ids + water_ids)
+    if not math.isfinite(ek):
+        raise SystemExit("unstable during preload")
+    if O.time >= p["preload"]["min_time_s"] and ek / ek_scale < p["preload"]["kinetic_tolerance"]:
+        preload_reason = f"at rest: Ek/(m g h_ice) = {ek / ek_scale:.2e}"
+        break
+    if O.time >= p["preload"]["max_time_s"]:
+        preload_reason = f"preload time cap {p['preload']['max_time_s']} s (Ek/(m g h_ice) = {ek / ek_scale:.2e})"
+        break
+preload_time, preload_steps = O.time, O.iter
+bonds_broken_preload = sum(1 for b in bonds if b.cohesionBroken)
+dem.log(f"preload: {preload_reason} after {preload_time:.3f} s ({preload_steps} steps), "
+        f"{bonds_broken_preload} bonds broken")
+for b in support:
+    O.bodies.erase(b)
+newton.damping = p["damping"]
+t_release = O.time
+receivers = Receivers(names, ids, interval)
+
+# --- falling block: connectivity, centroid, first contact with the water ---------------------------------
+anchor = nearest(main_ids, (right_x - 5.0, ledge_y + 5.0))
+overhang_set = set(overhang_ids)
+mass = {i: O.bodies[i].state.mass for i in ice_ids}
+overhang_mass = sum(mass[i] for i in overhang_ids)
+
+
+def components():
+    """Union-find over intact bonds: a dict body id -> root id."""
+    parent = {i: i for i in ice_ids}
+
+    def find(a):
+        while parent[a] != a:
+            parent[a] = parent[parent[a]]
+            a = parent[a]
+        return a
+    for phys_owner, (a, b) in zip(bonds, bond_pairs):
+        if not phys_owner.cohesionBroken:
+            ra, rb = find(a), find(b)
+            if ra != rb:
+                parent[ra] = rb
+    return {i: find(i) for i in ice_ids}
+
+
+def centroid(ids_):
+    m = sum(mass[i] for i in ids_)
+    x = sum(mass[i] * O.bodies[i].state.pos[0] for i in ids_) / m
+    y = sum(mass[i] * O.bodies[i].state.pos[1] for i in ids_) / m
+    vx = sum(mass[i] * O.bodies[i].state.vel[0] for i in ids_) / m
+    vy = sum(mass[i] * O.bodies[i].state.vel[1] for i in ids_) / m
+    return x, y, vx, vy
+
+
+def touches_water(ids_):
+    """Position (x, y) of the first ice particle of `ids_` found touching a water particle, else None."""
+    for i in ids_:
+        for inter in O.bodies[i].intrs():
+            other = inter.id2 if inter.id1 == i else inter.id1
+            if other in water_set and inter.isReal:
+                return tuple(O.bodies[i].state.pos)[:2]
+    return None
+
+
+def snapshot():
+    """x, y, radius and medium (0 ice, 1 water) of every particle."""
+    rows = [(O.bodies[i].state.pos[0], O.bodies[i].state.pos[1], O.bodies[i].shape.radius, 0.0) for i in ice_ids]
+    rows += [(O.bodies[i].state.pos[0], O.bodies[i].state.pos[1], O.bodies[i].shape.radius, 1.0) for i in water_ids]
+    return np.array(rows)
+
+
+events = {"impact_x": float("nan"), "impact_y": float("nan"), "t_crack": float("nan"), "t_detach": float("nan"), "t_impact": float("nan"), "falling_ids": list(overhang_ids),
+          "detached_fraction": 0.0}
+snapshots = {"snapshot_release": snapshot()}
+columns = (["step", "time", "bonds_intact", "bonds_broken", "block_x", "block_y", "block_vx", "block_vy",
+            "block_ay", "touching_water", "vmax"] + receivers.columns())
+record = dem.Record(columns)
+previous_vy = [0.0]
+
+
+def sample():
+    now = O.time - t_release
+    row = {"step": O.iter, "time": now}
+    row.update(receivers.sample())
+    intact = sum(1 for b in bonds if not b.cohesionBroken)
+    row["bonds_intact"], row["bonds_broken"] = intact, bonds_initial - intact
+    if math.isnan(events["t_crack"]) and bonds_initial - intact > bonds_broken_preload:
+        events["t_crack"] = now
+    if math.isnan(events["t_detach"]):
+        comp = components()
+        root = comp[anchor]
+        still = [i for i in overhang_ids if comp[i] == root]
+        events["detached_fraction"] = 1.0 - len(still) / len(overhang_ids)
+        if events["detached_fraction"] >= p["detach_fraction"]:
+            events["t_detach"] = now
+            events["falling_ids"] = [i for i in ice_ids if comp[i] != root]
+    falling = events["falling_ids"]
+    x, y, vx, vy = centroid(falling)
+    row.update({"block_x": x, "block_y": y, "block_vx": vx, "block_vy": vy,
+                "block_ay": (vy - previous_vy[0]) / interval})
+    previous_vy[0] = vy
+    touching = touches_water(falling)
+    row["touching_water"] = 0.0 if touching is None else 1.0
+    if touching is not None and math.isnan(events["t_impact"]):
+        events["t_impact"] = now
+        events["impact_x"], events["impact_y"] = touching
+        snapshots["snapshot_impact"] = snapshot()
+    row["vmax"] = max(O.bodies[i].state.vel.norm() for i in ice_ids + water_ids)
+    record.add(**row)
+    return {"time": now, "bonds_intact": float(intact), "vmax": row["vmax"], "block_y": y,
+            "detached": events["detached_fraction"]}
+
+
+v_cap = p["speed_cap_factor"] * math.sqrt(2 * gravity * (p["height_m"] + ly))
+
+
+def stop_check(s):
+    if not all(math.isfinite(v) for v in s.values()):
+        return "unstable: NaN in the record"
+    if s["vmax"] > v_cap:
+        return (f"unstable: particle speed {s['vmax']:.3e} m/s above {p['speed_cap_factor']} x the free-fall "
+                f"speed from the top of the ice ({v_cap / p['speed_cap_factor']:.3e} m/s)")
+    if not math.isnan(events["t_impact"]) and s["time"] >= events["t_impact"] + p["after_impact_s"]:
+        return f"end: {p['after_impact_s']} s after impact"
+    if math.isnan(events["t_detach"]) and math.isnan(events["t_impact"]) and s["time"] >= p["detach_timeout_s"]:
+        return f"no break-off: overhang still attached and above the water after {p['detach_timeout_s']} s"
+    if s["time"] >= p["max_time_s"]:
+        return f"time cap {p['max_time_s']} s"
+    return None
+
+
+dem.log(f"calving h={p['height_m']} m overhang={p['overhang_m']} m: {len(ice_ids)} ice + {len(water_ids)} water "
+        f"particles, {bonds_initial} bonds, " + dem.describe_time_step(timestep)
+        + f", receivers every {sample_steps} steps ({interval:.3e} s); release at {t_release:.3f} s")
+reason, steps = dem.run_until(sample_steps, sample, [stop_check], p["max_steps"], progress_every=100)
+snapshots["snapshot_end"] = snapshot()
+status = "unstable" if reason.startswith("unstable") else "ok"
+
+# --- design goals: main body intact, falling block broken up --------------------------------------------
+comp = components()
+root = comp[anchor]
+initial = {i: c for i, c in zip(ice_ids, ice_c)}
+main_margin = [i for i in main_ids if initial[i][0] >= edge_x + p["main_body_margin_m"]]
+main_kept = sum(1 for i in main_margin if comp[i] == root) / len(main_margin)
+main_drop = max(initial[i][1] - O.bodies[i].state.pos[1] for i in main_margin)
+falling = [i for i in ice_ids if comp[i] != root]
+fragment_sizes = {}
+for i in falling:
+    fragment_sizes[comp[i]] = fragment_sizes.get(comp[i], 0) + 1
+largest_fragment = max(fragment_sizes.values()) / len(falling) if falling else float("nan")
+falling_set = set(falling)
+falling_bonds = [b for b, (a, c) in zip(bonds, bond_pairs) if a in falling_set and c in falling_set]
+falling_bonds_broken = sum(1 for b in falling_bonds if b.cohesionBroken)
+t_free = math.sqrt(2 * p["height_m"] / gravity)
+receiver_table = [{k: (list(v) if isinstance(v, tuple) else v) for k, v in d.items()} for d in defs]
+record.write(args.out, dem.provenance(p, timestep, {
+    "scene": "calving",
+    "status": status,
+    "stop_reason": reason,
+    "steps": steps,
+    "wall_seconds": time.time() - wall_start,
+    "particles_ice": len(ice_ids),
+    "particles_water": len(water_ids),
+    "particles": len(ice_ids) + len(water_ids),
+    "particles_overhang": len(overhang_ids),
+    "ice_rattlers_removed": len(rattlers),
+    "bonds_initial": bonds_initial,
+    "bonds_broken_final": bonds_initial - sum(1 for b in bonds if not b.cohesionBroken),
+    "height_m": p["height_m"],
+    "overhang_m": p["overhang_m"],
+    "volume_m3": p["overhang_m"] * ly * lz,
+    "surface_y": surface_y,
+    "ledge_y": ledge_y,
+    "tip_x": tip_x,
+    "overhang_mass_kg": overhang_mass,
+    "sample_steps": sample_steps,
+    "sample_interval_s": interval,
+    "receivers": receiver_table,
+    "t_crack": events["t_crack"],
+    "t_detach": events["t_detach"],
+    "release_time_abs": t_release,
+    "preload_reason": preload_reason,
+    "preload_time_s": preload_time,
+    "preload_steps": preload_steps,
+    "bonds_broken_preload": bonds_broken_preload,
+    "time_origin": "release (temporary support under the overhang removed)",
+    "t_impact": events["t_impact"],
+    "impact_x": events["impact_x"],
+    "impact_y": events["impact_y"],
+    "t_free_fall": t_free,
+    "detached": not math.isnan(events["t_detach"]),
+    "detached_fraction": events["detached_fraction"],
+    "main_body_kept_fraction": main_kept,
+    "main_body_max_drop_m": main_drop,
+    "falling_particles": len(falling),
+    "falling_fragments": len(fragment_sizes),
+    "falling_fragments_ge3": sum(1 for n in fragment_sizes.values() if n >= 3),
+    "largest_fragment_share": largest_fragment,
+    "falling_bonds": len(falling_bonds),
+    "falling_bonds_broken": falling_bonds_broken,
+    "ice_packing_file": os.path.abspath(args.ice),
+    "water_file": os.path.abspath(args.water),
+    "ice_packing": ice_pack,
+    "planar": "z translation and x, y rotations blocked; spheres in the mid-plane z = lz/2",
+}), extra_datasets=snapshots)
+dem.log(f"done: {reason}; detach {events['t_detach']:.3f} s, impact {events['t_impact']:.3f} s "
+        f"(free fall {t_free:.3f} s); broken bonds {bonds_initial - sum(1 for b in bonds if not b.cohesionBroken)}"
+        f"; fragments {len(fragment_sizes)} (largest {largest_fragment:.2f}); main body kept {main_kept:.3f}, "
+        f"max drop {main_drop:.3f} m; {steps} steps; record {args.out}")

@@ -1,0 +1,290 @@
+"""Uniaxial stretching of a bonded plate with non-rotational bonds (study Section 4.4, Tables 9-12).
+
+    yade -n -j1 -x yade_scripts/stretching.py --packing P.h5 --params RUN.json --out R.h5
+
+The plate (packing box lx x ly x lz) is pulled along y: the particles touching the faces y = 0 and
+y = ly are the clamps, moved kinematically at -v and +v (each clamp at the velocity v, ramped over
+`ramp_time_s`). Bonds are the study's NRotBondPrms (one normal spring per bonded pair, stiffness
+normalK (R1+R2)/4, broken when d - (R1+R2) > breakDistance (R1+R2); `dem.nrot_bond_packing`),
+rotations are blocked and the moment law is off (`rotations: true` runs the rotational law instead,
+for the benchmark only). Unbonded particles touch frictionally (mu = `friction`); the study's
+linear viscous damping (force -viscosity m v) is applied by LinearDragEngines (`dem.viscous_drag_engines`).
+No gravity. Every run (the 1 mm/s calibration pull too) stops once no path of intact bonds links the
+two clamps (plus a short tail of `tail_fraction` x that strain), or when the stress stayed below
+`zero_stress_fraction` of its peak over a strain `zero_stress_strain`, or at `strain_cap`.
+The time step is the stable one of the bonded network (with the clamp bonds) times `dt_fraction`, but
+no longer than a step in which the clamps move apart by `max_strain_per_step` x ly.
+"""
+import math
+import os
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
+import dem  # noqa: E402
+
+args, p = dem.parse_args(extra=["packing"])
+dem.install_signal_handlers()
+wall_start = time.time()
+centres, radii, packing = dem.load_packing(args.packing)
+lx, ly, lz = packing["dims"]
+n = len(radii)
+normal_k, rho, speed = p["normalK_Pa"], p["density"], p["velocity"]
+rotations = bool(p.get("rotations", False))
+timestep = dem.choose_time_step(rho, normal_k, radii.min(), radii.max(), p["dt_fraction"], p["allow_dt_above_bound"])
+O.dt = timestep["dt"]
+
+# --- scene: bonded plate, two clamp layers, viscous drag --------------------------------------------
+mat = O.materials.append(dem.nrot_material(normal_k, p["shearK_Pa"], rho, p["friction"], rotations))
+for c, r in zip(centres, radii):
+    O.bodies.append(utils.sphere(tuple(c), float(r), material=mat))
+engines = dem.cohesive_engines(p["bond_detection_factor"], 0.0)
+O.engines = engines
+pairs = dem.nrot_bond_packing(normal_k, p["break_distance"], rotations)
+
+y_low, y_high = (centres[:, 1] - radii).min(), (centres[:, 1] + radii).max()
+gap = p["clamp_gap"] * radii.min()
+bottom = [i for i in range(n) if centres[i, 1] - radii[i] < y_low + gap]
+top = [i for i in range(n) if centres[i, 1] + radii[i] > y_high - gap]
+bottom_set, top_set = set(bottom), set(top)
+clamped = bottom_set | top_set
+for i in clamped:
+    O.bodies[i].dynamic = False  # kinematic: NewtonIntegrator moves it with the velocity we set
+free = [i for i in range(n) if i not in clamped]
+if not rotations:
+    for i in free:
+        O.bodies[i].state.blockedDOFs = "XYZ"  # no rotational degrees of freedom (NRot)
+drag, drag_error = dem.viscous_drag_engines(free, p["viscosity"], p["drag_bins"])
+O.engines = O.engines[:-1] + drag + [O.engines[-1]]
+
+# --- time step: the stable one of the network as built, and the study's own step as a ceiling --------
+timestep["dt_bound_network_nrot"] = dem.nrot_network_time_step(contact_young=normal_k, rotations=rotations)
+timestep["dt_bound_network_dem"] = dem.network_time_step()  # skips clamp bonds: recorded for comparison only
+tightest = min(timestep["dt_bound_eq21"], timestep["dt_bound_pwave"], timestep["dt_bound_network_nrot"])
+timestep["dt_bound_network"] = timestep["dt_bound_network_nrot"]
+timestep["dt_stable"] = timestep["dt_fraction"] * tightest
+# Accuracy ceiling: the clamps move apart by at most `max_strain_per_step` x ly per step (the
+# study's 1e-5 s step gives 1e-5 at 5 mm/s), so bond breaking is followed at every velocity.
+timestep["dt_resolution"] = p["max_strain_per_step"] * ly / (2.0 * speed)
+timestep["dt"] = min(timestep["dt_stable"], timestep["dt_resolution"])
+timestep["dt_limited_by"] = "strain resolution" if timestep["dt"] == timestep["dt_resolution"] else (
+    "network" if tightest == timestep["dt_bound_network_nrot"] else
+    "eq21" if tightest == timestep["dt_bound_eq21"] else "pwave")
+timestep["dt_rule"] = ("dt = min(max_strain_per_step * ly / (2 v), dt_fraction * min(Eq. 21, P-wave, Gershgorin "
+                       "bound of the bonded network with clamp bonds and later contact stiffness included))")
+O.dt = timestep["dt"]
+
+
+class ClampRamp:
+    """Clamp velocities ramped linearly from 0 to +-v over `ramp_time`, then held."""
+
+    def __init__(self, ramp_time):
+        self.ramp_time = ramp_time
+        self.done = False
+
+    def apply(self):
+        if self.done:
+            return
+        factor = min(1.0, O.time / self.ramp_time) if self.ramp_time > 0 else 1.0
+        for ids, sign in ((bottom, -1.0), (top, 1.0)):
+            vel = Vector3(0, sign * speed * factor, 0)
+            for i in ids:
+                O.bodies[i].state.vel = vel
+        if factor >= 1.0:
+            self.done = True
+            for e in O.engines:
+                if getattr(e, "label", "") == "ramp_runner":
+                    e.dead = True
+
+
+ramp = ClampRamp(p["ramp_time_s"])
+ramp_every = max(1, int(p["ramp_time_s"] / O.dt / 100))  # 100 velocity increments over the ramp
+dem.add_python_engine("ramp", ramp, "apply", ramp_every)
+ramp.apply()
+
+# --- what is measured -------------------------------------------------------------------------------
+area = lx * lz
+bond_index = {pair: k for k, pair in enumerate(pairs)}
+break_time = np.full(len(pairs), -1.0)
+break_strain = np.full(len(pairs), np.nan)
+y_top0, y_bottom0 = O.bodies[top[0]].state.pos[1], O.bodies[bottom[0]].state.pos[1]
+record = dem.Record(["step", "time", "strain", "stress", "Ek_linear", "E_bonds", "bonds_intact",
+                     "bonds_broken", "connected", "W_external", "E_drag"])
+work = {"W": 0.0, "E_drag": 0.0, "f": (0.0, 0.0), "y": (y_bottom0, y_top0), "t": 0.0, "drag_power": 0.0}
+alive = set(pairs)  # bonds not yet broken
+links = {"connected": True, "sample_cpu": 0.0}
+
+
+def find(parent, i):
+    while parent.get(i, i) != i:
+        parent[i] = parent.get(parent[i], parent[i])
+        i = parent[i]
+    return i
+
+
+def clamps_connected(intact):
+    """True while a path of intact bonds links the bottom clamp to the top clamp (union-find)."""
+    parent = {}
+    for group in (bottom, top):
+        for i in group[1:]:
+            parent[find(parent, i)] = find(parent, group[0])
+    for a, b in intact:
+        ra, rb = find(parent, a), find(parent, b)
+        if ra != rb:
+            parent[ra] = rb
+    return find(parent, bottom[0]) == find(parent, top[0])
+
+
+def sample():
+    cpu = time.process_time()
+    intact, e_bonds = set(), 0.0
+    for i in O.interactions:  # every interaction here is CohFrictPhys (one material, no walls)
+        ph = i.phys
+        if ph.cohesionBroken:  # a frictional contact, not a bond
+            continue
+        intact.add((i.id1, i.id2))
+        e_bonds += ph.normalForce.squaredNorm() / ph.kn
+    e_bonds *= 0.5  # ESyS getPotentialEnergy of a bond: F^2/(2k)
+    f_bottom = sum(O.forces.f(i)[1] for i in bottom)
+    f_top = sum(O.forces.f(i)[1] for i in top)
+    y_b, y_t = O.bodies[bottom[0]].state.pos[1], O.bodies[top[0]].state.pos[1]
+    strain = ((y_t - y_top0) - (y_b - y_bottom0)) / ly
+    # work of the clamps on the plate (trapezoidal between records)
+    work["W"] -= (0.5 * (f_bottom + work["f"][0]) * (y_b - work["y"][0])
+                  + 0.5 * (f_top + work["f"][1]) * (y_t - work["y"][1]))
+    # translational kinetic energy of the free particles (rotations are blocked or, with the
+    # rotational law, not part of the study's record); utils.kineticEnergy skips the kinematic clamps
+    ek = utils.kineticEnergy() - (sum(0.5 * inertia * w.squaredNorm() for inertia, w in
+                                      ((O.bodies[i].state.inertia[0], O.bodies[i].state.angVel) for i in free))
+                                  if rotations else 0.0)
+    drag_power = 2.0 * p["viscosity"] * ek
+    work["E_drag"] += 0.5 * (drag_power + work["drag_power"]) * (O.time - work["t"])
+    work["f"], work["y"], work["t"], work["drag_power"] = (f_bottom, f_top), (y_b, y_t), O.time, drag_power
+    lost = alive - intact
+    for pair in lost:
+        k = bond_index[pair]
+        break_time[k], break_strain[k] = O.time, strain
+    alive.difference_update(lost)
+    if lost:
+        links["connected"] = clamps_connected(alive)
+    row = {"step": O.iter, "time": O.time, "strain": strain, "stress": 0.5 * (f_bottom - f_top) / area,
+           "Ek_linear": ek, "E_bonds": e_bonds, "bonds_intact": len(intact),
+           "bonds_broken": len(lost), "connected": 1.0 if links["connected"] else 0.0, "W_external": work["W"],
+           "E_drag": work["E_drag"]}
+    record.add(**row)
+    links["sample_cpu"] += time.process_time() - cpu
+    return dict(row, Ek_rotational=0.0)
+
+
+class SplitStop:
+    """The plate has split: no bond path between the clamps (then a tail of `tail` x that strain), or
+    the stress stayed below `fraction` of its peak over a strain interval `zero_strain`."""
+
+    def __init__(self, tail, fraction, zero_strain):
+        self.tail, self.fraction, self.zero_strain = tail, fraction, zero_strain
+        self.split_strain = None
+        self.split_time = None
+        self.how = None
+        self.peak = 0.0
+        self.low_since = None
+
+    def check(self, s):
+        self.peak = max(self.peak, s["stress"])
+        if self.split_strain is None:
+            if s["connected"] == 0.0:
+                self.split_strain, self.split_time, self.how = s["strain"], s["time"], "no bond path between the clamps"
+            elif self.peak > 0 and s["stress"] < self.fraction * self.peak:
+                if self.low_since is None:
+                    self.low_since = s["strain"]
+                elif s["strain"] - self.low_since >= self.zero_strain:
+                    self.split_strain, self.split_time = self.low_since, s["time"]
+                    self.how = f"stress below {self.fraction} of its peak over a strain of {self.zero_strain}"
+            else:
+                self.low_since = None
+        if self.split_strain is not None and s["strain"] >= (1.0 + self.tail) * self.split_strain:
+            return f"split: {self.how} at strain {self.split_strain:.4g}"
+        return None
+
+
+def run_stepwise(record_every, sample, stops, max_steps, progress_every=50):
+    """`dem.run_until` with O.step() instead of O.run(n, True).
+
+    O.run(n, True) waits for YADE's worker thread by polling: about 40 ms of wall time per call here
+    (0.2 ms CPU), which at a record every few steps cost more wall time than the steps themselves.
+    """
+    count, reason = 0, None
+    while reason is None:
+        for _ in range(record_every):
+            O.step()
+        state = sample()
+        count += 1
+        for stop in stops:
+            reason = stop(state)
+            if reason:
+                break
+        if reason is None and O.iter >= max_steps:
+            reason = f"step cap {max_steps}"
+        if count % progress_every == 0 or reason:
+            dem.log("step {} t={:.3e}s {}".format(
+                O.iter, O.time, " ".join(f"{k}={v:.4g}" for k, v in state.items() if isinstance(v, float))))
+    return reason, O.iter
+
+
+watchdog = dem.Watchdog(speed, energy_floor=0.5 * normal_k * area * ly * 1e-12)
+split = SplitStop(p["tail_fraction"], p["zero_stress_fraction"], p["zero_stress_strain"])
+# The calibration pull (1 mm/s) also runs until the split: its modulus is fitted between fractions of
+# its peak stress (analysis/stretching.py, macro_young), so the peak is needed.
+stops = [watchdog.check, split.check,
+         lambda s: f"strain cap {p['strain_cap']}" if s["strain"] >= p["strain_cap"] else None]
+record_every = max(1, int(round(p["record_strain"] * ly / (2.0 * speed) / O.dt)))
+wave_speed_bond = math.sqrt(normal_k / rho)
+dem.log(f"stretching: {n} particles, {len(pairs)} bonds, clamps {len(bottom)}+{len(top)}, "
+        + dem.describe_time_step(timestep) + f", v={speed:.3e} m/s each clamp, record every {record_every} steps, "
+        f"rotations={rotations}")
+run_start, cpu_start = time.time(), time.process_time()
+reason, steps = run_stepwise(record_every, sample, stops, p["max_steps"], progress_every=50)
+run_seconds, cpu_seconds = time.time() - run_start, time.process_time() - cpu_start
+status = "unstable" if reason.startswith("unstable") else "ok"
+record.write(args.out, dem.provenance(p, timestep, {
+    "scene": "stretching",
+    "status": status,
+    "stop_reason": reason,
+    "steps": steps,
+    "wall_seconds": time.time() - wall_start,
+    "run_seconds": run_seconds,
+    "cpu_seconds": cpu_seconds,
+    "record_cpu_seconds": links["sample_cpu"],
+    "seconds_per_step": run_seconds / max(steps, 1),
+    "cpu_seconds_per_step": cpu_seconds / max(steps, 1),
+    "record_every": record_every,
+    "particles": n,
+    "bonds_initial": len(pairs),
+    "clamp_bottom": len(bottom),
+    "clamp_top": len(top),
+    "packing_file": os.path.abspath(args.packing),
+    "packing": packing,
+    "plate_dims": [lx, ly, lz],
+    "area": area,
+    "length": ly,
+    "stretch_axis": "y",
+    "velocity_each_clamp": speed,
+    "wave_speed_bond": wave_speed_bond,
+    "velocity_over_c_bond": speed / wave_speed_bond,
+    "drag_bins": len(drag),
+    "drag_max_relative_error": drag_error,
+    "split_strain": split.split_strain if split.split_strain is not None else float("nan"),
+    "split_time": split.split_time if split.split_time is not None else float("nan"),
+    "split_how": split.how or "",
+    "rotations": int(rotations),
+}), extra_datasets={
+    "radii": radii,
+    "positions_initial": centres,
+    "positions_final": np.array([tuple(O.bodies[i].state.pos) for i in range(n)]),
+    "clamp": np.array([-1 if i in bottom_set else 1 if i in top_set else 0 for i in range(n)]),
+    "bonds": np.array(pairs, dtype=int).reshape(-1, 2),
+    "bond_break_time": break_time,
+    "bond_break_strain": break_strain,
+})
+dem.log(f"done: {reason}; {steps} steps; {run_seconds:.1f} s wall, {cpu_seconds:.1f} s CPU; record {args.out}")
