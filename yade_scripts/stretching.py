@@ -241,7 +241,10 @@ stops = [watchdog.check, split.check,
 record_every = max(1, int(round(p["record_strain"] * ly / (2.0 * speed) / O.dt)))
 wave_speed_bond = math.sqrt(normal_k / rho)
 dem.log(f"stretching: {n} particles, {len(pairs)} bonds, clamps {len(bottom)}+{len(top)}, "
-        + dem.describe_time_step(timestep) + f", v={speed:.3e} m/s each clamp, record every {record_every} steps, "
+        + f"dt={O.dt:.3e} s limited by {timestep['dt_limited_by']} (stable {timestep['dt_stable']:.3e}: Eq.21 "
+        f"{timestep['dt_bound_eq21']:.3e}, P-wave {timestep['dt_bound_pwave']:.3e}, network "
+        f"{timestep['dt_bound_network_nrot']:.3e}; resolution {timestep['dt_resolution']:.3e})"
+        + f", v={speed:.3e} m/s each clamp, record every {record_every} steps, "
         f"rotations={rotations}")
 run_start, cpu_start = time.time(), time.process_time()
 reason, steps = run_stepwise(record_every, sample, stops, p["max_steps"], progress_every=50)

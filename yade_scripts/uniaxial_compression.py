@@ -120,7 +120,9 @@ dem.log(f"uniaxial compression: {len(radii)} particles, {bonds_initial} bonds, "
 checkpoint = dem.Checkpoint(args.out, args.checkpoint_minutes, p, inputs=[args.packing], started=wall_start,
                             objects={"record": record, "book": book, "work": work, "strength": strength, "ramp": ramp})
 checkpoint.restore()
+loop_start, steps_start = time.time(), O.iter
 reason, steps = dem.run_until(record_every, sample, stops, p["max_steps"], checkpoint=checkpoint)
+loop_seconds, loop_steps = time.time() - loop_start, O.iter - steps_start  # this attempt's stepping loop
 status = "unstable" if reason.startswith("unstable") else "ok"
 peak_index = max(range(len(record.rows)), key=lambda k: record.rows[k][record.columns.index("stress_axial")])
 peak_time = record.rows[peak_index][record.columns.index("time")]
@@ -130,6 +132,8 @@ record.write(args.out, dem.provenance(p, timestep, {
     "stop_reason": reason,
     "steps": steps,
     "wall_seconds": checkpoint.wall_seconds(),
+    "loop_seconds": loop_seconds,
+    "loop_steps": loop_steps,
     "particles": len(radii),
     "bonds_initial": bonds_initial,
     "packing_file": os.path.abspath(args.packing),

@@ -1,0 +1,115 @@
+"""Speed figures of the compression scene (`make bench`); prints, asserts nothing.
+
+    python analysis/benchmark.py --config config/config.yaml [--steps 3000]
+
+1. Particle-steps per second of the compression scene at three sizes (one YADE thread), recording
+   on (the default records per transit) and off (one record at the end): the recording overhead.
+2. The cost of the study's combined criterion (criterion eq17, checked from Python) against YADE's own.
+3. Pipeline overhead of a finished default compression study: job wall time (Snakemake benchmark
+   files) minus time inside YADE's stepping loop (records), i.e. start-up, packing load, bonding, I/O.
+Each run stops at a fixed step cap (`--steps`), taken from the sample's elastic start.
+Other scenes add their figures through their own scripts (e.g. analysis/bench_stretching.py).
+"""
+import argparse
+import glob
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+import pandas as pd
+import yaml
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, ROOT)
+from analysis.records import read_record  # noqa: E402
+
+# (radius, height, rmin, rmax) of the three cylinders: about 500, 1,500 and 5,000 particles
+SIZES = [(0.0125, 0.05, 1.2e-3, 3.6e-3), (0.025, 0.1, 1.2e-3, 3.6e-3), (0.0375, 0.15, 1.2e-3, 3.6e-3)]
+SET = {"set_id": "bench", "density": 2260.0, "young_Pa": 1e11, "poisson": 0.25, "cohesion_Pa": 1e10,
+       "tan_angle": 1.0, "seed": 1}  # strong bonds: elastic throughout the capped run
+
+
+def yade(*args):
+    proc = subprocess.run(["yade", "-n", "-j1", "-x", *map(str, args)], cwd=ROOT, stdout=subprocess.PIPE,
+                          stderr=subprocess.STDOUT, text=True)
+    if proc.returncode != 0:
+        raise SystemExit(f"yade {' '.join(map(str, args))} failed:\n{proc.stdout[-3000:]}")
+    return proc.stdout
+
+
+def packing(workdir, radius, height, rmin, rmax):
+    path = os.path.join(ROOT, "results", "benchmarks", "packings", f"bench_{radius}_{height}.h5")
+    if not os.path.exists(path):
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        yade("packing/make_packing.py", "--shape", "cylinder", "--dims", radius, height,
+             "--radius-range", rmin, rmax, "--seed", 1, "--out", path)
+    return path
+
+
+def run(scene_config, packing_path, workdir, steps, **overrides):
+    params = {k: scene_config[k] for k in scene_config if k not in ("packing", "parameter_sets", "sets", "units")}
+    params.update(SET)
+    params.update({"max_steps": steps, "strain_cap": 0.5})
+    params.update(overrides)
+    out = os.path.join(workdir, f"run_{len(os.listdir(workdir))}.h5")
+    yade("yade_scripts/uniaxial_compression.py", "--packing", packing_path, "--params", json.dumps(params),
+         "--out", out)
+    a = read_record(out).attrs
+    return {"particles": a["particles"], "steps": a["loop_steps"], "loop_s": a["loop_seconds"],
+            "wall_s": a["wall_seconds"], "Mps_per_s": a["particles"] * a["loop_steps"] / a["loop_seconds"] / 1e6}
+
+
+def pipeline_overhead(results_dir):
+    rows = []
+    for bench in glob.glob(os.path.join(results_dir, "benchmarks", "uniaxial_compression", "*.tsv")):
+        set_id = os.path.basename(bench)[:-4]
+        record = os.path.join(results_dir, "runs", "uniaxial_compression", set_id + ".h5")
+        if not os.path.exists(record):
+            continue
+        a = read_record(record).attrs
+        job = pd.read_csv(bench, sep="\t").s.iloc[0]
+        rows.append({"job_s": job, "yade_script_s": a["wall_seconds"], "loop_s": a.get("loop_seconds", float("nan"))})
+    return pd.DataFrame(rows)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--config", default="config/config.yaml")
+    parser.add_argument("--steps", type=int, default=3000)
+    args = parser.parse_args()
+    with open(os.path.join(ROOT, args.config)) as f:
+        config = yaml.safe_load(f)
+    scene = config["uniaxial_compression"]
+    with tempfile.TemporaryDirectory() as workdir:
+        print("# compression scene, one YADE thread, fixed step cap", args.steps)
+        print(f"{'particles':>9} {'steps':>6} {'Mps/s rec on':>13} {'Mps/s rec off':>14} {'rec overhead':>13} "
+              f"{'Mps/s eq17':>11} {'eq17 cost':>10}")
+        for radius, height, rmin, rmax in SIZES:
+            path = packing(workdir, radius, height, rmin, rmax)
+            on = run(scene, path, workdir, args.steps)
+            off = run(scene, path, workdir, args.steps, records_per_transit=1e-6)
+            eq17 = run(scene, path, workdir, args.steps, criterion="eq17")
+            print(f"{on['particles']:>9} {on['steps']:>6} {on['Mps_per_s']:>13.3f} {off['Mps_per_s']:>14.3f} "
+                  f"{100 * (off['Mps_per_s'] / on['Mps_per_s'] - 1):>12.1f}% {eq17['Mps_per_s']:>11.3f} "
+                  f"{100 * (on['Mps_per_s'] / eq17['Mps_per_s'] - 1):>9.1f}%")
+    overhead = pipeline_overhead(os.path.join(ROOT, config["results_dir"]))
+    print("\n# pipeline overhead of the finished default compression study")
+    if len(overhead):
+        total_job, total_loop = overhead.job_s.sum(), overhead.loop_s.sum()
+        print(f"jobs: {len(overhead)}; sum of job wall {total_job:.1f} s; inside YADE scripts "
+              f"{overhead.yade_script_s.sum():.1f} s; inside the stepping loop {total_loop:.1f} s; "
+              f"overhead (job wall - stepping loop) {total_job - total_loop:.1f} s "
+              f"= {100 * (total_job - total_loop) / total_job:.1f} % ({(total_job - total_loop) / len(overhead):.2f} s per job)")
+    else:
+        print("no finished compression runs under", config["results_dir"], "- run `make study` first")
+    for extra in ("analysis/bench_stretching.py",):
+        if os.path.exists(os.path.join(ROOT, extra)):
+            print(f"\n# {extra}")
+            sys.stdout.flush()
+            subprocess.run([sys.executable, os.path.join(ROOT, extra)], cwd=ROOT)
+
+
+if __name__ == "__main__":
+    main()
