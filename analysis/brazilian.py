@@ -110,6 +110,8 @@ def analyse(path):
         "study_rmin_m": rmin * p["study_rmax"] / rmax,
         "particles": int(a["particles"]),
         "bonds_initial": int(a["bonds_initial"]),
+        "bonds_per_particle": 2.0 * a["bonds_initial"] / a["particles"],
+        "solid_fraction": float(a["packing"]["solid_fraction"]),
         "Pmax_N": pmax,
         "d_c_m": d_c,
         "d_c_over_D": d_c / diameter,

@@ -65,7 +65,8 @@ def receiver_metrics(record, main_event_fraction, onset_threshold):
     Range (acc_min, acc_max) over all components and the whole record after release, as the study's
     Tables 14-15 ("regardless of direction"). Main event: first to last sample with |a| >= fraction x
     the peak |a|. Trigger: for the water the first contact of the ice with the water, for the ice the
-    first bond broken after release. Onset: first sample at or after the trigger with |a| >=
+    release (t = 0: the overhang loses its support and loads the root at once; the first bond breaks a
+    few samples later, when the release wave has already crossed the main body). Onset: first sample at or after the trigger with |a| >=
     `onset_threshold` (m/s2, the same for every receiver, so that a receiver with a large peak is not
     timed later than one with a small peak). Peak time: when |a| is largest after the trigger (the
     arrival of the main shock). Distance: water receivers from the first-contact point (horizontal),
@@ -79,7 +80,7 @@ def receiver_metrics(record, main_event_fraction, onset_threshold):
         mag = np.sqrt(ax ** 2 + ay ** 2 + az ** 2)
         components = np.concatenate([ax, ay, az])
         start, end, peak = window(t, mag, main_event_fraction)
-        trigger = a["t_impact"] if medium == "water" else a["t_crack"]
+        trigger = a["t_impact"] if medium == "water" else 0.0
         onset = peak_time = float("nan")
         if math.isfinite(trigger):
             after = np.nonzero((t >= trigger) & (mag >= onset_threshold))[0]

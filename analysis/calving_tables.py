@@ -275,11 +275,12 @@ def claims(metrics, summaries, table14, figures_dir):
     rows.append({
         "claim": "Ice receivers start to oscillate with a delay growing with distance from the fracture",
         "study": "Figs. 64-66 (h = 5 m): R1 from ~5-10 s, R2 from 20-30 s, R3 from ~40 s, R4 from 30-60 s",
-        "ours": (f"onset after the first bond break non-decreasing R1..R4 (and R4 > R1) in {fraction_text(good, total)} "
+        "ours": (f"onset after release non-decreasing R1..R4 (and R4 > R1) in {fraction_text(good, total)} "
                  f"scenarios; mean delays " + ", ".join(f"{x:.3f}" for x in np.mean(delays, axis=0)) + " s"
                  if delays else "no ice onsets"),
         "verdict": verdict_share(good / total) if total else "not testable here",
-        "note": ("onset: first |a| >= the onset threshold after the first bond break; ice receivers "
+        "note": ("onset: first |a| >= the onset threshold after release, resolution one sampling interval "
+                 f"({summaries.sample_interval_s.iloc[0] * 1e3:.1f} ms); ice receivers "
                  + ", ".join(f"{d:.1f}" for d in ice.groupby("receiver").distance_m.mean().reindex(list(ICE)))
                  + f" m behind the cliff edge ({fig('onset_times')})"),
     })
@@ -461,7 +462,7 @@ def summary_figures(metrics, summaries, table14, figures):
         g = g.sort_values("distance_m")
         axes[1].plot(g.distance_m, g.onset_after_trigger, "o-", ms=3, lw=0.8, label=scen)
     axes[1].set_xlabel("distance behind the cliff edge (m)")
-    axes[1].set_ylabel("onset after the first bond break (s)")
+    axes[1].set_ylabel("onset after release (s)")
     axes[1].set_title("ice receivers")
     axes[1].legend(fontsize=6)
     fig.tight_layout()

@@ -71,7 +71,7 @@ def validate_config(config, schema_path, basedir="."):
             problems.append(f"config key 'packings.{name}.radius_range': {rr} is inverted; "
                             "allowed is [rmin, rmax] with 0 < rmin <= rmax")
         dims = spec.get("dims")
-        want = {"cylinder": 2, "box": 3}.get(spec.get("shape"))
+        want = {"cylinder": 2, "box": 3, "slab": 3}.get(spec.get("shape"))
         if want and isinstance(dims, list) and len(dims) != want:
             problems.append(f"config key 'packings.{name}.dims': a {spec['shape']} takes {want} dimensions, got {dims}")
     for scene in config.get("scenes", []):

@@ -68,7 +68,7 @@ def planned_jobs(config, extra=(), forceall=False):
         m = re.match(r"^(local)?rule (\w+):$", line)
         if m:
             job = {"rule": m.group(2), "local": bool(m.group(1)), "wildcards": "", "resources": {}, "shell": None,
-                   "benchmark": None, "threads": 1}
+                   "benchmark": None, "threads": 1, "output": None}
             jobs.append(job)
             continue
         if job is None:
@@ -76,8 +76,8 @@ def planned_jobs(config, extra=(), forceall=False):
         field = re.match(r"^\s+(\w+): (.*)$", line)
         if field:
             key, value = field.groups()
-            if key == "wildcards":
-                job["wildcards"] = value
+            if key in ("wildcards", "output"):
+                job[key] = value
             elif key == "benchmark":
                 job["benchmark"] = value
             elif key == "threads":
@@ -91,7 +91,7 @@ def planned_jobs(config, extra=(), forceall=False):
                         job["resources"][name] = v
         elif line.startswith("Shell command: "):
             job["shell"] = line[len("Shell command: "):]
-    return [j for j in jobs if j["shell"] is not None or not j["local"]]
+    return [j for j in jobs if j["output"]]  # target rules (all, tables) have inputs only
 
 
 def shell_options(shell):
@@ -194,8 +194,11 @@ class Model:
         if not self.packing_rows:
             return float("nan")
         ratio = np.mean([r["particle_steps_per_cpu_s"] / self.throughput(r["particles"]) for r in self.packing_rows])
-        steps = np.mean([r["steps"] for r in self.packing_rows])
-        return steps * n / (ratio * self.throughput(n))
+        sizes = [r["particles"] for r in self.packing_rows]
+        steps = [r["steps"] for r in self.packing_rows]
+        exponent = np.clip(np.polyfit(np.log(sizes), np.log(steps), 1)[0], 0.0, 1.0) if len(set(sizes)) > 1 else 0.0
+        steps_n = steps[int(np.argmax(sizes))] * (n / max(sizes)) ** exponent  # growth steps rise slowly with n
+        return steps_n * n / (ratio * self.throughput(n))
 
 
 def packing_count(shape, dims, rmin, rmax):
@@ -271,8 +274,14 @@ def benchmark_estimate(job):
         if rows:
             return {"cpu_s": rows[-1]["cpu_time"], "cpu_s_upper": rows[-1]["cpu_time"],
                     "mem_mb": rows[-1]["max_rss"], "particles": float("nan"), "steps": float("nan"),
-                    "source": os.path.relpath(path, ROOT)}
+                    "source": os.path.relpath(path, ROOT),
+                    "same_config": os.path.abspath(path) == os.path.abspath(job["benchmark"])}
     return None
+
+
+def _median(values):
+    values = [v for v in values if v == v]
+    return float(np.median(values)) if values else float("nan")
 
 
 def read_csv_tsv(path):
@@ -306,6 +315,7 @@ def estimate(config, per_job=False, forceall=False, extra=()):
     print("-" * len(header))
     total = total_upper = 0.0
     warnings = []
+    any_borrowed = False
     for rule, items in by_rule.items():
         ests = [e for _, e in items if e]
         asked = max((j["resources"].get("runtime", float("nan")) for j, _ in items), default=float("nan"))
@@ -317,12 +327,14 @@ def estimate(config, per_job=False, forceall=False, extra=()):
         longest = max(e["cpu_s"] for e in ests)
         suggested = math.ceil(SAFETY * longest / 60.0)
         mem = max(e["mem_mb"] for e in ests)
-        particles = np.nanmedian([e["particles"] for e in ests])
-        steps = np.nanmedian([e.get("steps", float("nan")) for e in ests])
+        particles = _median([e["particles"] for e in ests])
+        steps = _median([e.get("steps", float("nan")) for e in ests])
+        borrowed = any("source" in e and not e["same_config"] for e in ests)
         total += core_h
         total_upper += core_h_upper
         print(f"{rule:30} {len(items):5d} {particles:10.0f} {steps:10.3g} {core_h:10.3g} {core_h_upper:11.3g} "
-              f"{mem:11.0f} {asked:11.0f} min {suggested:6d} min")
+              f"{mem:11.0f} {asked:11.0f} min {suggested:6d} min" + (" (b)" if borrowed else ""))
+        any_borrowed = any_borrowed or borrowed
         if asked == asked and asked < suggested:
             warnings.append(f"{rule}: runtime {asked:.0f} min asked, the longest job needs about "
                             f"{longest / 60:.0f} min: raise resources.{rule}.runtime or set yade.checkpoint_minutes "
@@ -340,6 +352,9 @@ def estimate(config, per_job=False, forceall=False, extra=()):
                           + (f"  [{e['source']}]" if "source" in e else ""))
     print("-" * len(header))
     print(f"{'total':30} {len(jobs):5d} {'':10} {'':10} {total:10.3g} {total_upper:11.3g}")
+    if any_borrowed:
+        print("(b): no cost model; from a finished run's Snakemake benchmark of the same job under another results "
+              "directory (right only if that run had this config's sizes)")
     if model.stop_a is not None:
         print(f"failure strain model: {model.stop_a:.3g} (C/E)^{model.stop_b:.3g} "
               f"from {os.path.relpath(STOP_STRAIN, ROOT)}; 'core-h max' runs every set to its strain cap")

@@ -21,10 +21,10 @@ import numpy as np
 CLASSIFIER_DEFAULTS = {
     # Strain window that counts as "one event", as a fraction of the strain at which the plate split.
     "window": 0.05,
-    # Type I when the stress never falls by this fraction of its peak within one window ...
+    # A main breaking event: within one window the stress falls by at least this fraction of its peak ...
     "main_drop": 0.5,
-    # ... or when the middle 80 % of the bond breaks spread over more than this fraction of the split strain.
-    "spread": 0.5,
+    # ... and at least this fraction of all broken bonds break. Type I when there is no main event.
+    "burst": 0.3,
     # Type II (not III) when more than this fraction of all breaks happened before the peak stress ...
     "pre_peak": 0.2,
     # ... or when the rise to the peak is noisy: its summed stress decreases exceed this fraction of the peak.
@@ -43,8 +43,10 @@ def classify(strain, stress, broken, split_strain=None, thresholds=None):
       spread     strain between the 10 % and 90 % quantiles of the breaks, over the split strain;
       pre_peak   share of the breaks that happened before the peak stress;
       noise      sum of the stress decreases on the way up to the peak, over the peak.
-    Rule: I if main_drop < t.main_drop or spread > t.spread; else II if pre_peak > t.pre_peak or
-    noise > t.noise; else III.
+    Rule: a main breaking event is a window with main_drop >= t.main_drop and burst >= t.burst;
+    I without one (multicracking dispersed in time); else II if pre_peak > t.pre_peak or noise > t.noise
+    (micro-cracks while loading: the elastic part is noisy); else III (a single crack).
+    `spread` is reported, not used: micro-cracks before the main event widen it in type II as well.
     """
     t = dict(CLASSIFIER_DEFAULTS, **(thresholds or {}))
     strain = np.asarray(strain, dtype=float)
@@ -76,7 +78,7 @@ def classify(strain, stress, broken, split_strain=None, thresholds=None):
         "pre_peak": float((cumulative[k_peak - 1] if k_peak > 0 else 0.0) / total),
         "noise": float(np.clip(-np.diff(rise), 0, None).sum() / peak) if peak > 0 else 0.0,
     })
-    if metrics["main_drop"] < t["main_drop"] or metrics["spread"] > t["spread"]:
+    if metrics["main_drop"] < t["main_drop"] or metrics["burst"] < t["burst"]:
         return "I", metrics
     if metrics["pre_peak"] > t["pre_peak"] or metrics["noise"] > t["noise"]:
         return "II", metrics

@@ -85,7 +85,7 @@ stretching:                       # uniaxial stretching, study Section 4.4, Tabl
   strain_cap: 2.0
   max_steps: 1000000
   young_fit: [0.3, 0.8]           # macro E: slope of the calibration curve between 30 % and 80 % of its peak
-  classifier: {window: 0.05, main_drop: 0.5, spread: 0.5, pre_peak: 0.2, noise: 0.15}   # analysis/stretching.py
+  classifier: {window: 0.05, main_drop: 0.5, burst: 0.3, pre_peak: 0.2, noise: 0.15}   # analysis/stretching.py
 
 brazilian:                        # Brazilian disc test, study Section 4.3 and Table 8 (docs/brazilian.md)
   packings: [brazilian_g200, brazilian_g250, brazilian_g333, brazilian_g500, brazilian_g741]   # one run each
@@ -101,9 +101,9 @@ brazilian:                        # Brazilian disc test, study Section 4.3 and T
   plate_young_factor: 10.0        # plate Young's modulus / bond E: the study's normalK/youngsModulus (rigid plates)
   dt_fraction: 0.5                # dt = fraction x min(Eq. 21, P-wave, bonded-network bound)
   allow_dt_above_bound: false
-  velocity_over_c: 1.0e-3         # upper plate speed / sqrt(E/rho): about 40 wave transits of D to the peak
+  velocity_over_c: 2.0e-3         # upper plate speed / sqrt(E/rho): about 25 wave transits of D to the peak
   ramp_transits: 10               # velocity ramp in P-wave transits of the diameter (a short ramp rings)
-  records_per_transit: 5          # records per P-wave transit of the diameter (plate travel 2e-4 D)
+  records_per_transit: 10         # records per P-wave transit of the diameter (plate travel 2e-4 D)
   displacement_cap: 0.1           # stop at this plate travel / D if the disc has not split
   stop_drop_fraction: 0.2         # split: load below this fraction of its peak, after the ramp
   bond_detection_factor: 1.05     # pairs closer than 1.05 (R1+R2) are bonded

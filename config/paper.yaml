@@ -12,10 +12,16 @@ yade:
   checkpoint_minutes: 30          # runs of many hours save their state every 30 min and resume after a timeout
 
 resources:
-  # runtime in minutes per job (one core each), mem_mb per job. `make estimate` prints the suggested values.
-  packing: {runtime: 2880, mem_mb: 4000}
-  uniaxial_compression_run: {runtime: 2880, mem_mb: 4000}
-  tables: {runtime: 30, mem_mb: 4000}
+  # runtime in minutes per job (one core each), mem_mb per job. `make estimate CONFIG=config/paper.yaml`
+  # (measured here): compression runs of ~30,000 spheres 2-9 core-hours each, 206 core-hours for the 39
+  # sets (1,050 if every set ran to the strain cap), about 0.5 GB each; the packing about 0.4 core-hours
+  # (extrapolated from 1,440 spheres: rough). Runtimes below leave room for slower nodes; a run that
+  # still times out resumes from its checkpoint on the retry (profiles/slurm: retries).
+  packing: {runtime: 720, mem_mb: 2000}
+  uniaxial_compression_run: {runtime: 1440, mem_mb: 2000}
+  tables: {runtime: 30, mem_mb: 2000}
+  # calving at the study's radii: ~6,300 particles, dt ~3e-5 s (water rmin 0.067 m), ~2e5 steps: ~0.5 core-hour per run (rough)
+  calving_run: {runtime: 120, mem_mb: 2000}
 
 packings:
   # Study Section 4.2 / Appendix A: cylinder 0.2 m high, 0.1 m in diameter, radii 0.3-3 mm. The study
@@ -27,6 +33,11 @@ packings:
     dims: [0.05, 0.2]             # radius, height (m)
     radius_range: [3.0e-4, 3.0e-3]
     seed: 1
+  # Calving (Section 5.2, Table 13): the study's radii, ice 0.2-0.8 m and water 0.067-0.267 m, in the
+  # same planar slabs as config.yaml (about 430 ice and 5,900 water particles; the study's 3D blocks
+  # would hold far more water particles). docs/calving.md.
+  calving_ice: {shape: slab, dims: [46.0, 10.0, 2.0], radius_range: [0.2, 0.8], seed: 1}
+  calving_water: {shape: slab, dims: [35.0, 20.0, 2.0], radius_range: [0.067, 0.267], seed: 2}
 
 uniaxial_compression:
   # The study ran 2e6 steps of 5e-6 s; the time step here is set by the bonded network (much smaller
@@ -36,4 +47,10 @@ uniaxial_compression:
 # Other scenes: their paper-scale sizes go here once their sections exist in config/config.yaml.
 # brazilian:      study Section 4.3: disc 10 mm x 5 mm, Rmax 0.2 mm, Rmin 0.027-0.1 mm (50k to 2M particles)
 # stretching:     study Section 4.4: plate 10 x 10 x 1 mm, radii 0.1-0.3 mm (about 3,580 particles)
-# calving:        study Section 5.2: ice radii 0.2-0.8 m, water radii 0.067-0.267 m
+
+calving:
+  # The study's 2e6 steps of 1e-4 s are 200 s under its gravity of 9.81 mm/s2, i.e. 200 / 31.6 = 6.3 s
+  # under 9.81 m/s2 (docs/calving.md): runs go on 4.5 s after the impact (about 1.8 s after release).
+  # Bond strength: at 0.2-0.8 m the root of the overhang has fewer bonds across it; check the three
+  # design goals in calving_claims.csv before trusting the receivers (cohesion_Pa may need recalibration).
+  after_impact_s: 4.5

@@ -112,11 +112,11 @@ properties:
       classifier:
         type: object
         additionalProperties: false
-        required: [window, main_drop, spread, pre_peak, noise]
+        required: [window, main_drop, burst, pre_peak, noise]
         properties:
           window: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
           main_drop: {type: number, exclusiveMinimum: 0, maximum: 1}
-          spread: {type: number, exclusiveMinimum: 0, maximum: 1}
+          burst: {type: number, exclusiveMinimum: 0, maximum: 1}
           pre_peak: {type: number, exclusiveMinimum: 0, maximum: 1}
           noise: {type: number, exclusiveMinimum: 0, maximum: 10}
   brazilian:

@@ -13,7 +13,8 @@ TARGET_SOLID_FRACTION of the container. A loose random cloud of N such spheres (
 fraction of 0.25, seeded) is grown by a common factor while the pressure on the flat walls stays below
 PRESSURE_TARGET (relative to the packing modulus, about the mean overlap over radius); a pack that
 keeps its pressure through RELAX_STEPS steps without growth is jammed. All radii are then shrunk by
-the common factor that removes every overlap (see overlap_free_factor) and the pack is written. The final radii are the requested ones times a common factor close to 1 (the solid fraction
+the common factor that removes every overlap (see overlap_free_factor), the spheres that touched a
+flat wall are moved back onto it (snap_to_walls), and the pack is written. The final radii are the requested ones times a common factor close to 1 (the solid fraction
 actually reached over the target, to the power 1/3). Deterministic for a seed on one machine (one thread).
 
 Shapes: `cylinder` (dims = radius, height; axis z; a Brazilian disc is a short cylinder) and
@@ -156,21 +157,43 @@ def wall_pressure(walls, wall_area):
     return sum(O.forces.f(w).norm() for w in walls) / wall_area / PACK_YOUNG
 
 
-def overlap_free_factor(centres, radii):
+def contact_pairs(ids):
+    """Index pairs (into `ids`) of the sphere-sphere interactions of the jammed pack."""
+    index = {body: k for k, body in enumerate(ids)}
+    return np.array([(index[i.id1], index[i.id2]) for i in O.interactions
+                     if i.id1 in index and i.id2 in index], dtype=int).reshape(-1, 2)
+
+
+def overlap_free_factor(centres, radii, pairs):
     """Common radius factor that removes every sphere-sphere overlap of the jammed pack.
 
     Bonds are later made stress-free at their initial distance; a pair that still overlapped would,
     after its bond breaks in tension, be pushed apart by a fresh frictional contact at the full
-    overlap and inject energy the loading never supplied. After this shrink (about 0.5 %, the jammed
+    overlap and inject energy the loading never supplied. After this shrink (about 1 %, the jammed
     overlaps) the former contacts are small gaps, bridged by the bonding's detection factor.
     """
-    factor = 1.0
-    for i in O.interactions:
-        a, b = O.bodies[i.id1], O.bodies[i.id2]
-        if isinstance(a.shape, Sphere) and isinstance(b.shape, Sphere):
-            distance = (a.state.pos - b.state.pos).norm()
-            factor = min(factor, distance / (a.shape.radius + b.shape.radius))
-    return factor * (1.0 - 1e-9)
+    if len(pairs) == 0:
+        return 1.0
+    distance = np.linalg.norm(centres[pairs[:, 0]] - centres[pairs[:, 1]], axis=1)
+    return float(min(1.0, np.min(distance / (radii[pairs[:, 0]] + radii[pairs[:, 1]])))) * (1.0 - 1e-9)
+
+
+def snap_to_walls(centres, radii_before, radii_after, walls, tolerance=1e-3):
+    """Move the spheres that touched a flat wall before the shrink back onto it.
+
+    Without this the shrink would open gaps of about 1 % of a radius, different for each sphere,
+    between a loaded face and its platen, and the platen would first seat on a few spheres.
+    Returns the number of spheres moved.
+    """
+    moved = np.zeros(len(radii_after), dtype=bool)
+    for w in walls:
+        axis, sense = O.bodies[w].shape.axis, O.bodies[w].shape.sense
+        plane = O.bodies[w].state.pos[axis]
+        gap = sense * (centres[:, axis] - plane) - radii_before
+        touching = gap < tolerance * radii_before
+        centres[touching, axis] = plane + sense * radii_after[touching]
+        moved |= touching
+    return int(moved.sum())
 
 
 def coordination(ids):
@@ -222,8 +245,12 @@ def main():
     centres = np.array([O.bodies[k].state.pos for k in ids])
     radii = np.array([O.bodies[k].shape.radius for k in ids])
     coordination_jammed = coordination(ids)
-    shrink = overlap_free_factor(centres, radii)
+    pairs = contact_pairs(ids)
+    shrink = overlap_free_factor(centres, radii, pairs)
+    snapped = snap_to_walls(centres, radii.copy(), radii * shrink, walls)
     radii *= shrink
+    reshrink = overlap_free_factor(centres, radii, pairs)  # snapping may close a gap by a hair
+    radii *= reshrink
     attrs = {
         "shape": a.shape,
         "dims": json.dumps(a.dims),
@@ -237,7 +264,8 @@ def main():
         "solid_fraction": float(np.sum(math.pi * radii ** 2) / volume if planar
                                 else np.sum(4.0 / 3.0 * math.pi * radii ** 3) / volume),
         "coordination_number": coordination_jammed,
-        "shrink_factor": shrink,
+        "shrink_factor": shrink * reshrink,
+        "snapped_to_walls": snapped,
         "final_wall_pressure_over_modulus": wall_pressure(walls, wall_area),
         "steps": O.iter,
         "wall_seconds": time.time() - t0,

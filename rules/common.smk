@@ -26,6 +26,11 @@ def resources_for(rule_name):
     return merged
 
 
+def study_reference_files(*names):
+    """The study's own tables (CSV under reference_dir) that a table rule compares with."""
+    return [os.path.join(config["reference_dir"], name) for name in names]
+
+
 # ------------------------------------------------------------------------------------------------
 # Packings: one file per (shape, dims, radius range, seed), shared by every run on that geometry.
 

@@ -2,10 +2,13 @@ rule uniaxial_compression_run:
     # One parameter set of the study's Tables 2 and 4 compressed to failure (or the strain cap).
     input:
         packing=packing_file(config["uniaxial_compression"]["packing"]) if scene_enabled("uniaxial_compression") else [],
+        scene="yade_scripts/uniaxial_compression.py",
+        shared="yade_scripts/dem.py",
     output:
         record=f"{RESULTS}/runs/uniaxial_compression/{{set_id}}.h5",
     params:
         run=uniaxial_run_params,
+        yade=YADE,
     log:
         f"{RESULTS}/logs/uniaxial_compression/{{set_id}}.log",
     benchmark:
@@ -14,7 +17,7 @@ rule uniaxial_compression_run:
     resources:
         **resources_for("uniaxial_compression_run"),
     shell:
-        "{YADE} -n -j{threads} -x yade_scripts/uniaxial_compression.py --packing {input.packing}"
+        "{params.yade} -n -j{threads} -x {input.scene} --packing {input.packing}"
         " --params {params.run:q} --out {output.record} > {log} 2>&1"
 
 
@@ -23,6 +26,9 @@ rule uniaxial_compression_tables:
     input:
         records=uniaxial_records(),
         sets=config["uniaxial_compression"]["parameter_sets"] if scene_enabled("uniaxial_compression") else [],
+        study=study_reference_files("table2_uniaxial_micro_macro_940.csv", "table4_uniaxial_micro_macro_2260.csv",
+                                    "table6_uniaxial_potential_energy_shares.csv",
+                                    "table7_uniaxial_kinetic_energy_shares.csv"),
     output:
         micro_macro=report(f"{RESULTS}/tables/uniaxial_micro_macro.csv", caption="../report/uniaxial_compression.rst", category="Uniaxial compression", subcategory="tables"),
         micro_macro_md=f"{RESULTS}/tables/uniaxial_micro_macro.md",
@@ -34,9 +40,10 @@ rule uniaxial_compression_tables:
         energy_figure=report(f"{RESULTS}/figures/uniaxial_energy_shares.png", caption="../report/uniaxial_compression.rst", category="Uniaxial compression", subcategory="figures"),
         young_figure=report(f"{RESULTS}/figures/uniaxial_micro_vs_macro_young.png", caption="../report/uniaxial_compression.rst", category="Uniaxial compression", subcategory="figures"),
     params:
-        reference=config["reference_dir"],
-        tables=f"{RESULTS}/tables",
-        figures=f"{RESULTS}/figures",
+        reference=lambda wildcards, input: os.path.dirname(input.study[0]),
+        tables=lambda wildcards, output: os.path.dirname(output.micro_macro),
+        figures=lambda wildcards, output: os.path.dirname(output.young_figure),
+        python=PYTHON,
     log:
         f"{RESULTS}/logs/uniaxial_compression_tables.log",
     benchmark:
@@ -44,5 +51,5 @@ rule uniaxial_compression_tables:
     resources:
         **resources_for("tables"),
     shell:
-        "{PYTHON} -m analysis.uniaxial_tables --records {input.records} --reference {params.reference}"
+        "{params.python} -m analysis.uniaxial_tables --records {input.records} --reference {params.reference}"
         " --tables {params.tables} --figures {params.figures} > {log} 2>&1"

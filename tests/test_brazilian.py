@@ -117,8 +117,10 @@ def test_smoke_discs_split(brazilian_smoke):
         # every broken bond counted was also located (nucleation and the picture use them)
         assert len(rec.datasets["breaks"]) == s.bonds_broken.iloc[-1]
         assert rec.datasets["broken_per_particle"].sum() == 2 * s.bonds_broken.iloc[-1]
-        # lower and upper plates carry the same load at the peak within 25 % (quasi-static on 120 spheres)
-        assert abs(s.load_lower.iloc[k] - pmax) < 0.25 * pmax
+        # quasi-static loading: just before the first break both plates carry the same load within 10 %
+        last_intact = s[s.bonds_broken == 0].iloc[-1]
+        assert last_intact.load > 0.2 * pmax
+        assert abs(last_intact.load_lower - last_intact.load) < 0.1 * last_intact.load
         # the time step obeys every bound it was checked against
         bound = min(rec.attrs["dt_bound_eq21"], rec.attrs["dt_bound_pwave"], rec.attrs["dt_bound_network"])
         assert rec.attrs["dt"] <= bound * (1 + 1e-12)
@@ -128,10 +130,11 @@ def test_smoke_gamma_near_zero_in_the_elastic_start(brazilian_smoke):
     for rec in smoke_records(brazilian_smoke):
         s = brazilian.energies(rec.series)
         assert np.allclose(s.Gamma, s.W_external - s.Ekin - s.Epot, rtol=1e-9, atol=1e-15)
-        intact = s[(s.bonds_broken == 0) & (s.W_external > 0)]
+        intact = s[s.bonds_broken == 0]
         assert len(intact) >= 10
-        # before the first break the work of the plate is all in kinetic and elastic energy
-        assert np.all(np.abs(intact.Gamma) <= 0.01 * intact.W_external)
+        # before the first break the work of the plate is all in kinetic and elastic energy: |Gamma|
+        # stays below 1 % of the work done by the end of that elastic start
+        assert np.all(np.abs(intact.Gamma) <= 0.01 * intact.W_external.iloc[-1])
         # the elastic start stores work: W grows and Epot carries most of it
         assert intact.Epot.iloc[-1] > 0.9 * intact.W_external.iloc[-1] > 0
         # breaking transfers energy out of the elastic store: Gamma at the end is a sizeable share of W

@@ -44,7 +44,7 @@ drive = {
 b.state.blockedDOFs = drive[0]
 # m/s or rad/s, so that the predicted break comes after BREAK_STEPS steps (a load increment of
 # 1/BREAK_STEPS of the strength per step) and the stiffness test stays far below the strength
-BREAK_STEPS = 100000
+BREAK_STEPS = 20000
 rate = strength[drive[2]] / (beam[drive[1]] * O.dt * BREAK_STEPS)
 if mode == "axial":
     b.state.vel = Vector3(rate, 0, 0)

@@ -1,0 +1,171 @@
+"""Glacier calving (study Chapter 5): the receivers' free-fall check, the study-unit map, the config
+checks and the smoke scene (config/smoke.yaml: the default scene scaled by 1/5, one scenario, about
+200 ice and 310 water particles) run by Snakemake with the real YADE into a temporary results directory.
+"""
+import math
+import os
+import sys
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+from conftest import ROOT, run_yade_json, snakemake
+
+sys.path.insert(0, ROOT)
+from analysis import calving  # noqa: E402
+from analysis.config_check import ConfigError, validate_config  # noqa: E402
+from analysis.records import read_record  # noqa: E402
+
+SCHEMA = os.path.join(ROOT, "config", "schema.yaml")
+TARGETS = ["tables/calving_receivers.csv", "tables/calving_receivers.md", "tables/calving_impact.csv",
+           "tables/calving_claims.csv"]
+VERDICTS = {"reproduced", "partly reproduced", "not reproduced", "not testable here"}
+
+
+@pytest.mark.parametrize("rate_hz", [200.0, 1000.0])
+def test_receiver_on_free_falling_particle_reads_g(rate_hz):
+    r = run_yade_json("yade_scripts/calving_free_fall.py", rate_hz, 9.4e-5)
+    ay, ax, az = np.array(r["ay"]), np.array(r["ax"]), np.array(r["az"])
+    assert len(ay) == 50
+    # every sample, not only the mean, reads -g within 1 %
+    assert np.all(np.abs(ay / -r["g"] - 1.0) < 0.01), ay
+    assert np.all(np.abs(ax) < 1e-9) and np.all(np.abs(az) < 1e-9)
+    # samples come at the fixed interval (steps x dt), and the particle really fell: y = y0 - g t^2 / 2
+    assert r["interval"] == pytest.approx(r["steps_per_sample"] * 9.4e-5, rel=1e-12)
+    assert abs(r["interval"] - 1.0 / rate_hz) <= 0.5 * 9.4e-5  # the nearest whole number of steps
+    t = np.arange(1, 51) * r["interval"]
+    assert np.allclose(r["y"], 100.0 - 0.5 * r["g"] * t ** 2, atol=2e-3)
+    assert r["vy_final"] == pytest.approx(-r["g"] * t[-1], rel=1e-6)
+
+
+def test_study_unit_map():
+    # the study's scripts: lengths in mm and gravity 9.81 in those units, i.e. g / 1000
+    assert calving.time_factor(9.81) == pytest.approx(math.sqrt(1000.0), rel=1e-12)
+    assert calving.to_study_acceleration(9.81, 9.81) == pytest.approx(9.81e-3, rel=1e-12)
+    # free fall under g/1000 from 3, 5 and 10 m, against the study's contact times 36, 41, 55 s
+    assert [round(calving.study_free_fall(h), 1) for h in (3, 5, 10)] == [24.7, 31.9, 45.2]
+    assert calving.parse_window("37-50") == (37.0, 50.0)
+    assert calving.parse_window("60") == (60.0, 60.0)
+    assert all(math.isnan(v) for v in calving.parse_window("X"))
+    assert calving.monotonic([1, 2, 3]) == "increasing"
+    assert calving.monotonic([3, 2, 1]) == "decreasing"
+    assert calving.monotonic([1, 3, 2]) == "neither"
+
+
+def merged_config(**changes):
+    with open(os.path.join(ROOT, "config", "config.yaml")) as f:
+        config = yaml.safe_load(f)
+    config["calving"].update(changes)
+    return config
+
+
+def test_config_checks_name_the_key():
+    validate_config(merged_config(), SCHEMA, ROOT)
+    with pytest.raises(ConfigError, match=r"'calving.dt_fraction': 1.5 is outside the allowed range \(0, 1\]"):
+        validate_config(merged_config(dt_fraction=1.5), SCHEMA, ROOT)
+    config = merged_config()
+    config["calving"]["ice"]["poisson"] = 0.7
+    with pytest.raises(ConfigError, match=r"'calving.ice.poisson': 0.7 is outside the allowed range \(-1, 0.5\]"):
+        validate_config(config, SCHEMA, ROOT)
+    config = merged_config()
+    config["calving"]["receivers"]["water"][0]["depth"] = -1.0
+    with pytest.raises(ConfigError, match=r"'calving.receivers.water.0.depth': -1.0 is outside the allowed range"):
+        validate_config(config, SCHEMA, ROOT)
+    config = merged_config()
+    del config["calving"]["after_impact_s"]
+    with pytest.raises(ConfigError, match=r"'calving.after_impact_s' is missing"):
+        validate_config(config, SCHEMA, ROOT)
+    with pytest.raises(ConfigError, match=r"config key 'calving': Additional properties are not allowed "
+                                          r"\('sample_every' was unexpected\)"):
+        validate_config(merged_config(sample_every=10), SCHEMA, ROOT)
+
+
+@pytest.fixture(scope="module")
+def calving_smoke(tmp_path_factory):
+    """The smoke config's calving scenario through Snakemake (calving targets only); its results dir."""
+    results = tmp_path_factory.mktemp("calving_smoke") / "results"
+    snakemake("--cores", "2", *[str(results / t) for t in TARGETS], "--configfile", "config/smoke.yaml",
+              "--config", f"results_dir={results}")
+    return results
+
+
+def smoke_record(results):
+    runs = sorted((results / "runs" / "calving").glob("*.h5"))
+    assert [p.stem for p in runs] == ["h1_L2"]
+    return read_record(str(runs[0]))
+
+
+def test_smoke_water_settled(calving_smoke):
+    settled = list((calving_smoke / "packings").glob("calving_water_settled_*.h5"))
+    assert len(settled) == 1
+    rec = read_record(str(settled[0]))
+    assert rec.attrs["status"] == "ok", rec.attrs["stop_reason"]
+    assert rec.attrs["kinetic_over_mgH_final"] < rec.params["kinetic_tolerance"]
+    # the packing was grown up to y = 0; under gravity it settles below, and its surface is nearly flat
+    assert rec.attrs["surface_y"] < 0.0
+    assert rec.attrs["surface_y_max"] - rec.attrs["surface_y_min"] < 4 * rec.attrs["rmax"]
+
+
+def test_smoke_block_breaks_off_and_receivers_record(calving_smoke):
+    rec = smoke_record(calving_smoke)
+    a, s = rec.attrs, rec.series
+    assert a["status"] == "ok", a["stop_reason"]
+    assert a["stop_reason"].startswith("end:"), a["stop_reason"]
+    assert a["detached"] and a["falling_particles"] > 0
+    assert 0.0 <= a["t_crack"] < a["t_impact"]
+    # the block cannot reach the water faster than free fall from the fall height
+    assert a["t_impact"] > a["t_free_fall"]
+    assert s.time.iloc[-1] >= a["t_impact"] + rec.params["after_impact_s"] - a["sample_interval_s"]
+    assert a["bonds_broken_final"] > 0
+    assert np.all(np.diff(s.bonds_broken.to_numpy()) >= 0)
+    # all ten receivers, sampled at one fixed interval (not every step) from the release on
+    receivers = a["receivers"]
+    assert sorted((r["medium"], r["name"]) for r in receivers) == sorted(
+        [("water", f"R{k}") for k in range(1, 7)] + [("ice", f"R{k}") for k in range(1, 5)])
+    assert a["sample_steps"] > 1
+    assert a["sample_interval_s"] == pytest.approx(a["sample_steps"] * a["dt"], rel=1e-12)
+    assert np.allclose(np.diff(s.time.to_numpy()), a["sample_interval_s"], rtol=1e-6)
+    for r in receivers:
+        key = f"{r['medium']}_{r['name']}"
+        for q in ("ax", "ay", "az", "x", "y", "z"):
+            assert np.all(np.isfinite(s[f"{key}_{q}"])), key + q
+        assert np.all(s[key + "_az"] == 0.0)  # planar: z blocked
+        assert r["distance_to_target"] < 2 * r["radius"] + 0.2  # the particle nearest to the receiver's place
+    # R1, at the surface near the impact, sees the impact far above its noise before it
+    t, ax, ay, az = calving.receiver_series(rec, "water", "R1")
+    mag = np.hypot(ax, ay)
+    assert mag[t > a["t_impact"]].max() > 10 * mag[t < a["t_impact"] - 0.02].max()
+    # snapshots before release, at first contact and at the end, one row per particle
+    for k in ("snapshot_release", "snapshot_impact", "snapshot_end"):
+        assert rec.datasets[k].shape == (a["particles"], 4)
+    # the time step obeys every bound it was checked against
+    bound = min(a["dt_bound_eq21"], a["dt_bound_pwave"], a["dt_bound_network"])
+    assert a["dt"] <= bound * (1 + 1e-12)
+
+
+def test_smoke_tables_have_their_rows(calving_smoke):
+    rec = smoke_record(calving_smoke)
+    table = pd.read_csv(calving_smoke / "tables" / "calving_receivers.csv")
+    assert len(table) == 10
+    assert set(table.medium) == {"water", "ice"}
+    for column in ("acc_min_mm_s2", "acc_max_mm_s2", "main_event_start_s", "main_event_end_s", "impact_s",
+                   "study_acc_min_mm_s2", "study_acc_max_mm_s2", "acc_min_in_study_units_mm_s2"):
+        assert column in table.columns
+    assert np.all(table.acc_min_mm_s2 < 0) and np.all(table.acc_max_mm_s2 > 0)
+    assert np.all(table.main_event_start_s <= table.main_event_end_s)
+    assert table.impact_s.iloc[0] == pytest.approx(rec.attrs["t_impact"], rel=1e-9)
+    # mm/s2 in the table, m/s2 in the record
+    t, ax, ay, az = calving.receiver_series(rec, "water", "R1")
+    r1 = table[(table.medium == "water") & (table.receiver == "R1")].iloc[0]
+    assert r1.acc_max_mm_s2 == pytest.approx(1e3 * max(ax.max(), ay.max(), az.max()), rel=1e-3)
+    impact = pd.read_csv(calving_smoke / "tables" / "calving_impact.csv")
+    assert len(impact) == 1
+    assert impact.t_free_fall_s.iloc[0] == pytest.approx(math.sqrt(2 * 1.0 / 9.81), rel=1e-6)
+    claims = pd.read_csv(calving_smoke / "tables" / "calving_claims.csv")
+    assert len(claims) >= 10
+    assert set(claims.verdict) <= VERDICTS
+    assert (calving_smoke / "tables" / "calving_receivers.md").read_text().count("\n") >= 12
+    for name in ("seismograms_h1_L2", "snapshots_h1_L2", "surface_attenuation", "impact_times", "onset_times"):
+        assert (calving_smoke / "figures" / f"calving_{name}.png").stat().st_size > 10000
