@@ -90,6 +90,7 @@ def plot_scaling(table, path):
             ax.legend(fontsize=8)
         ax.set_xlabel("Rmax / Rmin")
         ax.set_ylabel(name)
+        ax.set_ylim(0, 1.15 * np.max(y * scale) if len(y) else 1)  # from zero: the size of any trend shows
         ax.grid(alpha=0.3)
     axes[0].set_title("Pmax (linear in Rmax/Rmin = linear in 1/Rmin at fixed Rmax)", fontsize=8)
     save_figure(fig, path)

@@ -203,6 +203,9 @@ class Model:
 
 def packing_count(shape, dims, rmin, rmax):
     """Sphere count packing/make_packing.py aims at (its target_count)."""
+    if shape == "slab":  # one layer of discs filling 0.82 of lx x ly
+        mean_square = (rmax ** 3 - rmin ** 3) / (3.0 * (rmax - rmin)) if rmax > rmin else rmin ** 2
+        return max(1, int(round(0.82 * dims[0] * dims[1] / (math.pi * mean_square))))
     volume = math.pi * dims[0] ** 2 * dims[1] if shape == "cylinder" else float(np.prod(dims))
     mean_cube = (rmax ** 4 - rmin ** 4) / (4.0 * (rmax - rmin)) if rmax > rmin else rmin ** 3
     return max(1, int(round(SOLID_FRACTION * volume / (4.0 / 3.0 * math.pi * mean_cube))))
@@ -216,7 +219,7 @@ def packing_of(path):
             radii = f["radii"][()]
             z = f["centres"][:, 2]
             return len(radii), float(radii.min()), float(radii.max()), float((z + radii).max() - (z - radii).min()), True
-    m = re.search(r"(cylinder|box)_([\d.e+-]+(?:x[\d.e+-]+)+)_r([\d.e+-]+)-([\d.e+-]+)_s\d+\.h5$", path)
+    m = re.search(r"(cylinder|box|slab)_([\d.e+-]+(?:x[\d.e+-]+)+)_r([\d.e+-]+)-([\d.e+-]+)_s\d+\.h5$", path)
     if not m:
         raise SystemExit(f"cannot read the packing spec from {path}")
     shape, dims = m.group(1), [float(d) for d in m.group(2).split("x")]
@@ -369,7 +372,7 @@ def estimate(config, per_job=False, forceall=False, extra=()):
 # Measuring: the benchmark behind analysis/throughput.csv
 
 
-def run_yade(args, timeout=7200):
+def run_yade(args):
     """Run YADE (one thread); return (CPU seconds, max RSS MB, stdout)."""
     proc = subprocess.Popen(["yade", "-n", "-j1", "-x", *map(str, args)], cwd=ROOT, stdout=subprocess.PIPE,
                             stderr=subprocess.STDOUT, text=True)

@@ -226,7 +226,8 @@ def wave_speed(young, density, solid_fraction):
 
 RUN_KEYS = ("break_distance", "friction", "viscosity", "drag_bins", "bond_detection_factor", "clamp_gap",
             "dt_fraction", "allow_dt_above_bound", "max_strain_per_step", "ramp_time_s", "record_strain",
-            "tail_fraction", "zero_stress_fraction", "zero_stress_strain", "strain_cap", "max_steps")
+            "tail_fraction", "zero_stress_fraction", "zero_stress_strain", "calibration_drop_fraction",
+            "strain_cap", "max_steps")
 
 
 def run_params(config, model, velocity, rotations=False):

@@ -344,17 +344,19 @@ def broken_rate_figure(runs, path):
             row, s = r["row"], r["record"].series
             if row["velocity_mm_s"] != v or row["status"] != "ok":
                 continue
-            # bonds broken per unit time (per second) in each record interval, against time
-            dt = np.diff(np.concatenate([[0.0], s.time.values]))
-            rate = np.where(dt > 0, s.bonds_broken.values / np.where(dt > 0, dt, 1), 0.0)
-            ax.plot(s.time, rate, color=colors[row["model"]], lw=0.8, label=row["model"])
+            # bonds broken per second: breaks over 5 consecutive record intervals / their duration
+            t = np.concatenate([[0.0], s.time.values])
+            counts = np.convolve(s.bonds_broken.values, np.ones(5), mode="same")
+            spans = np.convolve(np.diff(t), np.ones(5), mode="same")
+            rate = np.where(spans > 0, counts / np.where(spans > 0, spans, 1.0), 0.0)
+            ax.plot(s.time, rate, color=colors[row["model"]], lw=0.9, label=row["model"])
         ax.set_title(f"{v:g} mm/s", fontsize=9)
         ax.set_xlabel("time (s)")
         ax.set_ylabel("bonds broken per second")
         ax.set_yscale("symlog", linthresh=10)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=6)
-    fig.suptitle("Bonds broken per record interval, as a rate (Fig. 44 analog)", fontsize=10)
+    fig.suptitle("Bonds broken per second, over 5 record intervals (Fig. 44 analog)", fontsize=10)
     fig.tight_layout()
     save_figure(fig, path)
     plt.close(fig)
@@ -437,19 +439,24 @@ def snapshot_figure(runs, path):
         rank = {lab: k for k, lab in enumerate(np.unique(labels)[np.argsort(-counts)])}
         colour = np.array([rank[lab] if size[i] >= 10 else -1 for i, lab in enumerate(labels)], dtype=float)
         pos = d["positions_final"] * 1e3
-        pts = ax.scatter(pos[:, 0], pos[:, 1], s=(d["radii"] * 1e3 * 18) ** 2, c=np.where(colour < 0, np.nan, colour),
+        ax.scatter(pos[:, 0], pos[:, 1], s=(d["radii"] * 1e3 * 18) ** 2, c=np.where(colour < 0, np.nan, colour),
                          cmap="tab10", vmin=0, vmax=9, alpha=0.6, linewidths=0)
         small = colour < 0
         ax.scatter(pos[small, 0], pos[small, 1], s=4, c="k")
-        mid = 0.5 * (d["positions_initial"][d["bonds"][broken, 0]] + d["positions_initial"][d["bonds"][broken, 1]]) * 1e3
-        ax.scatter(mid[:, 0], mid[:, 1] - 0.0, s=3, c="red", marker="x", linewidths=0.6)
+        mid = 0.5 * (pos[d["bonds"][broken, 0]] + pos[d["bonds"][broken, 1]])
+        ax.scatter(mid[:, 0], mid[:, 1], s=3, c="red", marker="x", linewidths=0.6)
+        # the plate and its clamps; particles thrown further out are not shown
+        clamps = pos[d["clamp"] != 0]
+        lx = d["positions_initial"][:, 0].max() * 1e3
+        ax.set_xlim(-0.15 * lx, 1.15 * lx)
+        ax.set_ylim(clamps[:, 1].min() - 0.05 * lx, clamps[:, 1].max() + 0.05 * lx)
         ax.set_aspect("equal")
         ax.set_xlabel("x (mm)")
         ax.set_ylabel("y (mm, stretching axis)")
         ax.set_title(f"type {kind}: {row['model']} at {row['velocity_mm_s']:g} mm/s\n"
-                     f"{row['bonds_broken']} broken bonds (red, initial place), {row['crack_clusters']} crack clusters",
+                     f"{row['bonds_broken']} broken bonds (red: between their particles), "
+                     f"{row['crack_clusters']} crack clusters",
                      fontsize=8)
-        del pts
     if not kinds:
         axes[0, 0].text(0.5, 0.5, "no cracked plate", ha="center")
     fig.suptitle("Cracked plates at the end of the run: fragments (>= 10 particles) in colour", fontsize=9)

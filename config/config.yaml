@@ -82,6 +82,7 @@ stretching:                       # uniaxial stretching, study Section 4.4, Tabl
   tail_fraction: 0.1              # after the split, run on for 10 % of the split strain (the curves' tails)
   zero_stress_fraction: 0.02      # split also when the stress stays below 2 % of its peak ...
   zero_stress_strain: 0.05        # ... over a strain of 0.05
+  calibration_drop_fraction: 0.2  # the calibration pull stops once its stress fell below 20 % of its peak
   strain_cap: 2.0
   max_steps: 1000000
   young_fit: [0.3, 0.8]           # macro E: slope of the calibration curve between 30 % and 80 % of its peak

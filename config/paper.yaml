@@ -38,15 +38,21 @@ packings:
   # would hold far more water particles). docs/calving.md.
   calving_ice: {shape: slab, dims: [46.0, 10.0, 2.0], radius_range: [0.2, 0.8], seed: 1}
   calving_water: {shape: slab, dims: [35.0, 20.0, 2.0], radius_range: [0.067, 0.267], seed: 2}
+  # Brazilian (Section 4.3): the same 10 mm x 5 mm disc as config.yaml, at the study's own radii: Rmax
+  # 0.2 mm, Rmin 0.1, 0.08, 0.06, 0.04, 0.027 mm (Rmax/Rmin 2 to 7.4): about 15,000 to 24,000 spheres
+  # with radii uniform by number (the study: 5e4 to 2e6 particles).
+  brazilian_g200: {shape: cylinder, dims: [0.005, 0.005], radius_range: [1.0e-4, 2.0e-4], seed: 1}
+  brazilian_g250: {shape: cylinder, dims: [0.005, 0.005], radius_range: [8.0e-5, 2.0e-4], seed: 1}
+  brazilian_g333: {shape: cylinder, dims: [0.005, 0.005], radius_range: [6.0e-5, 2.0e-4], seed: 1}
+  brazilian_g500: {shape: cylinder, dims: [0.005, 0.005], radius_range: [4.0e-5, 2.0e-4], seed: 1}
+  brazilian_g741: {shape: cylinder, dims: [0.005, 0.005], radius_range: [2.7e-5, 2.0e-4], seed: 1}
+  # Stretching (Section 4.4) already runs at the study's size in config.yaml (plate 10 x 10 x 1 mm,
+  # radii 0.1-0.3 mm): no entry here.
 
 uniaxial_compression:
   # The study ran 2e6 steps of 5e-6 s; the time step here is set by the bonded network (much smaller
   # at a radius ratio of 10), so the step cap is raised to let every set reach failure or the strain cap.
   max_steps: 50000000
-
-# Other scenes: their paper-scale sizes go here once their sections exist in config/config.yaml.
-# brazilian:      study Section 4.3: disc 10 mm x 5 mm, Rmax 0.2 mm, Rmin 0.027-0.1 mm (50k to 2M particles)
-# stretching:     study Section 4.4: plate 10 x 10 x 1 mm, radii 0.1-0.3 mm (about 3,580 particles)
 
 calving:
   # The study's 2e6 steps of 1e-4 s are 200 s under its gravity of 9.81 mm/s2, i.e. 200 / 31.6 = 6.3 s

@@ -61,7 +61,8 @@ properties:
     required: [packing, models, run_models, units, density_kg_m3, shearK, calibration_velocity, velocities,
                break_distance, friction, viscosity, drag_bins, bond_detection_factor, clamp_gap, dt_fraction,
                allow_dt_above_bound, max_strain_per_step, ramp_time_s, record_strain, tail_fraction,
-               zero_stress_fraction, zero_stress_strain, strain_cap, max_steps, young_fit, classifier]
+               zero_stress_fraction, zero_stress_strain, calibration_drop_fraction, strain_cap, max_steps,
+               young_fit, classifier]
     properties:
       packing: {type: string}
       models:
@@ -101,6 +102,7 @@ properties:
       tail_fraction: {type: number, minimum: 0, maximum: 10}
       zero_stress_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
       zero_stress_strain: {type: number, exclusiveMinimum: 0, maximum: 10}
+      calibration_drop_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
       strain_cap: {type: number, exclusiveMinimum: 0, maximum: 100}
       max_steps: {type: integer, minimum: 1}
       young_fit:

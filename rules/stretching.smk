@@ -2,6 +2,8 @@ rule stretching_run:
     # One model of Table 10 pulled at one clamp velocity until the plate splits (docs/stretching.md).
     input:
         packing=packing_file(config["stretching"]["packing"]) if scene_enabled("stretching") else [],
+        scene="yade_scripts/stretching.py",
+        shared="yade_scripts/dem.py",
     output:
         record=f"{RESULTS}/runs/stretching/{{model}}_v{{vlabel}}.h5",
     wildcard_constraints:
@@ -18,7 +20,7 @@ rule stretching_run:
     resources:
         **resources_for("stretching_run"),
     shell:
-        "{params.yade} -n -j{threads} -x yade_scripts/stretching.py --packing {input.packing}"
+        "{params.yade} -n -j{threads} -x {input.scene} --packing {input.packing}"
         " --params {params.run:q} --out {output.record} > {log} 2>&1"
 
 
@@ -26,10 +28,13 @@ rule stretching_tables:
     # Tables 10-12 analogs and the Section 4.4.3 claims beside the study's numbers, and Figs. 32-46 analogs.
     input:
         records=stretching_records(),
+        study=study_reference_files("table10_stretching_k_to_young.csv", "table11_stretching_strength_MPa.csv",
+                                    "table12_stretching_crack_types.csv"),
+        code=["analysis/stretching.py", "analysis/stretching_tables.py"],
     output:
         stretching_outputs(),
     params:
-        reference=config["reference_dir"],
+        reference=lambda wildcards, input: os.path.dirname(input.study[0]),
         tables=lambda wildcards, output: os.path.dirname(output[0]),
         figures=lambda wildcards, output: os.path.dirname(output[-1]),
         analysis=stretching_analysis_params,

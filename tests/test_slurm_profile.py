@@ -114,7 +114,8 @@ def test_smoke_study_through_slurm(slurm_cluster, smoke_results, tmp_path):
     # every job Snakemake ran went to Slurm: one job log per submitted job, named <jobid>.log
     submitted = dict(re.findall(r"Job (\d+) has been submitted with SLURM jobid (\d+)", proc.stdout))
     finished = re.findall(r"Finished jobid: (\d+) \(Rule: (\w+)\)", proc.stdout)
-    remote = [(job, rule) for job, rule in finished if rule not in ("all",)]
+    local = set(re.findall(r"^localrule \w+:\n(?:    .*\n)*?    jobid: (\d+)", proc.stdout, re.M))  # localrules, `all`
+    remote = [(job, rule) for job, rule in finished if job not in local]
     assert remote, proc.stdout[-3000:]
     assert {job for job, _ in remote} == set(submitted), (
         f"jobs that ran without Slurm: {sorted(set(j for j, _ in remote) - set(submitted))}")

@@ -116,7 +116,6 @@ timestep["dt_ice"] = ts_ice["dt"]
 O.dt = timestep["dt"]
 bonds_initial = dem.bond_packing(E_ice, nu, ice_p["cohesion_Pa"], ice_p["tan_angle"], "yade")
 timestep = dem.apply_network_bound(timestep, p["allow_dt_above_bound"])
-book = dem.BondBook(E_ice, nu, ice_p["cohesion_Pa"], ice_p["tan_angle"], ice_p["friction"], "yade")
 bond_list = [i for i in O.interactions if dem.is_bond(i)]
 # Rattlers of the packing (ice particles without a single bond) are not part of the glacier: removed.
 bonded_ids = {i.id1 for i in bond_list} | {i.id2 for i in bond_list}
@@ -231,13 +230,21 @@ columns = (["step", "time", "bonds_intact", "bonds_broken", "block_x", "block_y"
             "block_ay", "touching_water", "vmax"] + receivers.columns())
 record = dem.Record(columns)
 previous_vy = [0.0]
+friction_after_break = ice_p["friction"]
 
 
 def sample():
     now = O.time - t_release
     row = {"step": O.iter, "time": now}
     row.update(receivers.sample())
-    intact = sum(1 for b in bonds if not b.cohesionBroken)
+    intact = 0
+    for b in bonds:
+        if not b.cohesionBroken:
+            intact += 1
+        elif b.tangensOfFrictionAngle != friction_after_break:
+            # YADE keeps the bond's tan(phi) of Eq. 18 on a broken bond; the contact left behind gets the
+            # study's dynamic friction (as dem.BondBook does), once per sample
+            b.tangensOfFrictionAngle = friction_after_break
     row["bonds_intact"], row["bonds_broken"] = intact, bonds_initial - intact
     if math.isnan(events["t_crack"]) and bonds_initial - intact > bonds_broken_preload:
         events["t_crack"] = now

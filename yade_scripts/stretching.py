@@ -9,9 +9,10 @@ normalK (R1+R2)/4, broken when d - (R1+R2) > breakDistance (R1+R2); `dem.nrot_bo
 rotations are blocked and the moment law is off (`rotations: true` runs the rotational law instead,
 for the benchmark only). Unbonded particles touch frictionally (mu = `friction`); the study's
 linear viscous damping (force -viscosity m v) is applied by LinearDragEngines (`dem.viscous_drag_engines`).
-No gravity. Every run (the 1 mm/s calibration pull too) stops once no path of intact bonds links the
-two clamps (plus a short tail of `tail_fraction` x that strain), or when the stress stayed below
-`zero_stress_fraction` of its peak over a strain `zero_stress_strain`, or at `strain_cap`.
+No gravity. A run stops once no path of intact bonds links the two clamps (plus a short tail of
+`tail_fraction` x that strain), or when the stress stayed below `zero_stress_fraction` of its peak over
+a strain `zero_stress_strain`, or at `strain_cap`; the calibration pull (`calibration`, 1 mm/s) stops
+as soon as its stress fell below `calibration_drop_fraction` of its peak.
 The time step is the stable one of the bonded network (with the clamp bonds) times `dt_fraction`, but
 no longer than a step in which the clamps move apart by `max_strain_per_step` x ly.
 """
@@ -234,10 +235,19 @@ def run_stepwise(record_every, sample, stops, max_steps, progress_every=50):
 
 watchdog = dem.Watchdog(speed, energy_floor=0.5 * normal_k * area * ly * 1e-12)
 split = SplitStop(p["tail_fraction"], p["zero_stress_fraction"], p["zero_stress_strain"])
-# The calibration pull (1 mm/s) also runs until the split: its modulus is fitted between fractions of
-# its peak stress (analysis/stretching.py, macro_young), so the peak is needed.
 stops = [watchdog.check, split.check,
          lambda s: f"strain cap {p['strain_cap']}" if s["strain"] >= p["strain_cap"] else None]
+if p["calibration"]:
+    # The calibration pull only gives the modulus, fitted between fractions of the peak stress
+    # (analysis/stretching.py, macro_young): it stops once the stress has dropped after its peak.
+    # Only once 1 % of the bonds broke, so that a ringing start cannot end it.
+    calibration_drop = dem.PeakDrop(p["calibration_drop_fraction"])
+
+    def calibration_stop(s):
+        why = calibration_drop.check(s["stress"])
+        return "calibration " + why if why and s["bonds_intact"] < 0.99 * len(pairs) else None
+
+    stops.append(calibration_stop)
 record_every = max(1, int(round(p["record_strain"] * ly / (2.0 * speed) / O.dt)))
 wave_speed_bond = math.sqrt(normal_k / rho)
 dem.log(f"stretching: {n} particles, {len(pairs)} bonds, clamps {len(bottom)}+{len(top)}, "
