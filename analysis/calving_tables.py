@@ -47,7 +47,7 @@ def load(paths, main_event_fraction, onset_threshold):
             m.update({k: summary[k] for k in ("scenario", "height_m", "overhang_m", "volume_m3", "status",
                                               "t_impact", "gravity")})
             rows.append(m)
-    order = np.argsort([(s["height_m"], s["volume_m3"]) for s in summaries], axis=0)[:, 0] if summaries else []
+    order = sorted(range(len(summaries)), key=lambda k: (summaries[k]["height_m"], summaries[k]["volume_m3"]))
     records = [records[i] for i in order]
     summaries = [summaries[i] for i in order]
     metrics = pd.DataFrame(rows)
@@ -398,6 +398,8 @@ def snapshot_figure(rec, summary, path):
         ax.plot([geo["left_wall_x"], geo["left_wall_x"], geo["ledge_edge_x"], geo["ledge_edge_x"], geo["right_wall_x"],
                  geo["right_wall_x"]],
                 [ledge + 12, geo["tank_bottom_y"], geo["tank_bottom_y"], ledge, ledge, ledge + 12], "k-", lw=1)
+        if k == "snapshot_release":  # the temporary support under the overhang, removed at release
+            ax.plot([rec.attrs["tip_x"] - 1.0, geo["ledge_edge_x"]], [ledge, ledge], "k--", lw=1)
         ax.set_xlim(geo["left_wall_x"] - 1, geo["right_wall_x"] + 1)
         ax.set_ylim(geo["tank_bottom_y"] - 1, ledge + 12)
         ax.set_aspect("equal")

@@ -208,16 +208,19 @@ def claims(strength, cracks, young, study_strength, study_types):
     share_other = (others.crack_type == "I").mean() if len(others) else np.nan
     matches = (ct.match == "yes").sum()
     study_fast = (study_types.loc[int(max(speeds))] == "I").mean() if speeds else np.nan
-    good = share_weak == 1 and share_fast >= 0.5 and (share_other != share_other or share_other < share_fast)
-    partly = share_weak >= 0.5 or share_fast >= 0.5
+    # type I must mark the weakest models and the fastest pulls, not every run
+    good = share_weak == 1 and share_fast >= 0.5 and (share_other != share_other or share_other <= 0.5)
+    partly = share_weak >= 0.5 and share_fast >= 0.5
     rows.append({
         "claim": "type I cracking for the weakest models and for high velocity (Table 12)",
         "study": f"A, B: 6/6 type I; {max(speeds):g} mm/s: {study_fast:.0%} type I; other runs: 2/10 type I",
         "ours": (f"A, B: {share_weak:.0%} type I; {max(speeds):g} mm/s: {share_fast:.0%} type I; "
-                 f"other runs: {share_other:.0%} type I; type equal to the study's in {matches}/{len(ct)} runs"),
+                 f"other runs: {share_other:.0%} type I; type equal to the study's in {matches}/{len(ct)} runs"
+                 if len(ct) else ""),
         "verdict": verdict(good, partly) if len(ct) else "not testable here",
-        "note": "classifier analysis/stretching.py (thresholds in config stretching.classifier); "
-                "figures stretching_stress_strain.png, stretching_snapshots.png",
+        "note": "reproduced = A, B all type I, >= half of the fastest pulls type I and <= half of the other "
+                "runs type I; partly: the first two only; classifier analysis/stretching.py (thresholds in "
+                "config stretching.classifier); figures stretching_stress_strain.png, stretching_snapshots.png",
     })
     # 5. strain at the kinetic-energy peak independent of velocity and k
     cv = stretching.coefficient_of_variation(pulls.strain_at_ek_peak)
@@ -481,9 +484,9 @@ def main(argv=None):
     strength = strength_table(runs, study_strength, young)
     cracks = crack_table(runs, study_types)
     t, f = a.tables, a.figures
-    write_table(young, f"{t}/stretching_k_to_young.csv", f"{t}/stretching_k_to_young.md")
-    write_table(strength, f"{t}/stretching_strength.csv", f"{t}/stretching_strength.md")
-    write_table(cracks, f"{t}/stretching_crack_types.csv", f"{t}/stretching_crack_types.md")
+    write_table(young, f"{t}/stretching_k_to_young.csv", f"{t}/stretching_k_to_young.md", float_format="%.6g")
+    write_table(strength, f"{t}/stretching_strength.csv", f"{t}/stretching_strength.md", float_format="%.6g")
+    write_table(cracks, f"{t}/stretching_crack_types.csv", f"{t}/stretching_crack_types.md", float_format="%.6g")
     write_table(claims(strength, cracks, young, study_strength, study_types), f"{t}/stretching_claims.csv")
     young_figure(runs, young, study_young, analysis, f"{f}/stretching_k_to_young.png")
     velocity_panels(runs, "stress", "stress / normalK", f"{f}/stretching_stress_strain.png",

@@ -64,7 +64,7 @@ stretching:                       # uniaxial stretching, study Section 4.4, Tabl
     # ESyS-Particle has no units. The study's scenes are in mm and s and it prints stresses in MPa, so
     # its unit system is mm, N, s (mass unit 1 t): normalK and shearK are N/mm^2 = MPa.
     modulus_to_Pa: 1.0e+6
-  density_kg_m3: 1.0e+12          # ESyS's default particle density 1 (Table 9 sets none) = 1 t/mm^3: keeps the study's wave speeds
+  density_kg_m3: 1.0e+12          # unit density in mm-N-s units (1 t/mm^3; Table 9 sets none, assumed): keeps the study's wave speeds
   shearK: 100.0                   # NRotFrictionPrms shearK (study units), contacts between unbonded particles
   calibration_velocity: 1.0e-3    # m/s each clamp: the pull that gives macro E (Table 10)
   velocities: [5.0e-3, 1.0e-2, 5.0e-2]   # m/s each clamp (Table 11)
@@ -153,7 +153,7 @@ calving:
     density: 940.0
     young_Pa: 1.0e+9              # the study's 1e6 x 1000: same E/(rho g L) as the study under g/1000
     poisson: 0.25
-    cohesion_Pa: 8.0e+5           # the study's 1e3 x 1000 would be 1e6; 8e5 breaks all three overhangs off
+    cohesion_Pa: 6.0e+5           # the study's 1e3 x 1000 would be 1e6 (the 9 m overhang holds); 6e5 breaks all three off
     tan_angle: 1.0
     friction: 0.4                 # contacts after breakage (the study's dynamicMu)
   water:

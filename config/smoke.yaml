@@ -30,7 +30,10 @@ calving:                          # only what differs from config.yaml: the scen
   heights_m: [1]
   overhangs_m: [2]
   geometry: {ledge_edge_x: -1.0, right_wall_x: 6.0, left_wall_x: -8.0, tank_bottom_y: -4.0}
-  ice: {young_Pa: 2.0e+8, cohesion_Pa: 1.6e+5}   # E and C scale with the length (same E/(rho g L), C/(rho g L))
+  # E scales with the length (same E/(rho g L)); C = 1.4e5 rather than 6e5/5: at this resolution (7-10
+  # particles across the ice) 1.6e5 holds the overhang and 1.2e5 brings the main body down; 1.4e5 breaks
+  # the overhang off (and takes some of the main body): enough for the smoke test.
+  ice: {young_Pa: 2.0e+8, cohesion_Pa: 1.4e+5}
   water: {young_Pa: 2.0e+8}
   wall_young_Pa: 2.0e+8
   settle: {max_time_s: 4.0}

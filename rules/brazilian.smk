@@ -2,10 +2,13 @@ rule brazilian_run:
     # One disc of the Rmin set split between two plates (study Section 4.3, Table 8).
     input:
         packing=brazilian_packing,
+        scene="yade_scripts/brazilian.py",
+        shared="yade_scripts/dem.py",
     output:
         record=f"{RESULTS}/runs/brazilian/{{run_id}}.h5",
     params:
         run=brazilian_run_params,
+        yade=YADE,
     log:
         f"{RESULTS}/logs/brazilian/{{run_id}}.log",
     benchmark:
@@ -16,7 +19,7 @@ rule brazilian_run:
     resources:
         **resources_for("brazilian_run"),
     shell:
-        "{YADE} -n -j{threads} -x yade_scripts/brazilian.py --packing {input.packing}"
+        "{params.yade} -n -j{threads} -x {input.scene} --packing {input.packing}"
         " --params {params.run:q} --out {output.record} > {log} 2>&1"
 
 
@@ -24,6 +27,7 @@ rule brazilian_tables:
     # Scaling table (Pmax, d_c, Epot(d_c), sigma_t, nucleation site per Rmin), claims and Figs. 17, 19-23.
     input:
         records=brazilian_records(),
+        code=["analysis/brazilian.py", "analysis/brazilian_tables.py"],
     output:
         scaling=f"{RESULTS}/tables/brazilian_scaling.csv",
         scaling_md=f"{RESULTS}/tables/brazilian_scaling.md",

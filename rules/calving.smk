@@ -45,8 +45,8 @@ rule calving_tables:
     # Receiver table beside the study's Tables 14 and 15, impact times, claims, seismograms and snapshots.
     input:
         records=calving_records(),
-        table14=f"{config['reference_dir']}/table14_calving_water_receivers.csv",
-        table15=f"{config['reference_dir']}/table15_calving_glacier_receivers.csv",
+        study=study_reference_files("table14_calving_water_receivers.csv", "table15_calving_glacier_receivers.csv"),
+        code=["analysis/calving.py", "analysis/calving_tables.py"],
     output:
         receivers=f"{RESULTS}/tables/calving_receivers.csv",
         receivers_md=f"{RESULTS}/tables/calving_receivers.md",
@@ -55,9 +55,10 @@ rule calving_tables:
         claims=f"{RESULTS}/tables/calving_claims.csv",
         figures=calving_figures(),
     params:
-        reference=config["reference_dir"],
-        tables=f"{RESULTS}/tables",
+        reference=lambda wildcards, input: os.path.dirname(input.study[0]),
+        tables=lambda wildcards, output: os.path.dirname(output.claims),
         figures=f"{RESULTS}/figures",
+        python=PYTHON,
         main_event_fraction=config["calving"]["analysis"]["main_event_fraction"] if scene_enabled("calving") else 0,
         onset_threshold=(config["calving"]["analysis"]["onset_threshold_g"] * config["calving"]["gravity"]
                          if scene_enabled("calving") else 0),
@@ -68,6 +69,6 @@ rule calving_tables:
     resources:
         **resources_for("tables"),
     shell:
-        "{PYTHON} -m analysis.calving_tables --records {input.records} --reference {params.reference}"
+        "{params.python} -m analysis.calving_tables --records {input.records} --reference {params.reference}"
         " --tables {params.tables} --figures {params.figures}"
         " --main-event-fraction {params.main_event_fraction} --onset-threshold {params.onset_threshold} > {log} 2>&1"

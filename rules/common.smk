@@ -15,7 +15,7 @@ RESULTS = config["results_dir"]
 YADE = config["yade"]["executable"]
 # Checkpoint interval for the YADE scripts (dem.parse_args reads it); an environment variable rather than
 # a param, so that changing it never makes Snakemake rerun a finished run (docs/cluster.md).
-os.environ["DEM_CHECKPOINT_MINUTES"] = str(config["yade"].get("checkpoint_minutes", 0))
+os.environ.update(DEM_CHECKPOINT_MINUTES=str(config["yade"].get("checkpoint_minutes", 0)))
 PYTHON = sys.executable  # the venv that runs Snakemake also runs the analysis
 
 

@@ -155,14 +155,14 @@ def test_smoke_tables_have_their_rows(calving_smoke):
         assert column in table.columns
     assert np.all(table.acc_min_mm_s2 < 0) and np.all(table.acc_max_mm_s2 > 0)
     assert np.all(table.main_event_start_s <= table.main_event_end_s)
-    assert table.impact_s.iloc[0] == pytest.approx(rec.attrs["t_impact"], rel=1e-9)
+    assert table.impact_s.iloc[0] == pytest.approx(rec.attrs["t_impact"], rel=1e-3)  # CSV keeps 4 digits
     # mm/s2 in the table, m/s2 in the record
     t, ax, ay, az = calving.receiver_series(rec, "water", "R1")
     r1 = table[(table.medium == "water") & (table.receiver == "R1")].iloc[0]
     assert r1.acc_max_mm_s2 == pytest.approx(1e3 * max(ax.max(), ay.max(), az.max()), rel=1e-3)
     impact = pd.read_csv(calving_smoke / "tables" / "calving_impact.csv")
     assert len(impact) == 1
-    assert impact.t_free_fall_s.iloc[0] == pytest.approx(math.sqrt(2 * 1.0 / 9.81), rel=1e-6)
+    assert impact.t_free_fall_s.iloc[0] == pytest.approx(math.sqrt(2 * 1.0 / 9.81), rel=1e-3)
     claims = pd.read_csv(calving_smoke / "tables" / "calving_claims.csv")
     assert len(claims) >= 10
     assert set(claims.verdict) <= VERDICTS

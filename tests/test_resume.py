@@ -7,7 +7,7 @@ wall time, is (1) killed with SIGKILL after a few checkpoints, (2) resumed and s
 
 Tolerance: the same rows at the same steps and times, the same intact-bond count in every row, and
 every other series within 1e-6 of its largest magnitude (resuming changes only the order of floating-
-point sums; measured here about 1e-10).
+point sums; measured here: 0 to 8e-10).
 """
 import glob
 import json

@@ -139,7 +139,10 @@ def test_crack_clusters_connect_neighbouring_broken_bonds():
     broken[[1, 3]] = True
     assert stretching.crack_clusters(bonds, broken) == [2]
     labels = stretching.fragments(7, bonds, ~broken)
-    assert len(set(labels)) == 1  # 1-2 and 3-4 broken, the cross bond 0-3 still holds the chain together
+    # 3-4 broken cuts the chain: {0, 1, 2, 3} (held by 0-1, 2-3 and the cross bond 0-3) and {4, 5, 6}
+    assert len(set(labels)) == 2 and len(set(labels[:4])) == 1 and len(set(labels[4:])) == 1
+    broken[3] = False  # only 1-2 broken: the cross bond 0-3 keeps the chain in one piece
+    assert len(set(stretching.fragments(7, bonds, ~broken))) == 1
 
 
 def test_macro_young_fits_the_rising_part():
@@ -207,9 +210,15 @@ def test_smoke_plates_split_and_get_a_crack_type(stretching_smoke):
     for name, rec in records.items():
         s = rec.series
         assert rec.attrs["status"] == "ok", rec.attrs["stop_reason"]
-        assert rec.attrs["stop_reason"].startswith("split"), rec.attrs["stop_reason"]
         assert rec.attrs["rotations"] == 0
-        assert s.connected.iloc[0] == 1.0 and s.connected.iloc[-1] == 0.0
+        assert s.connected.iloc[0] == 1.0
+        if rec.params["calibration"]:  # 1 mm/s: stops once the stress fell below 20 % of its peak
+            assert name.endswith("_v1")
+            assert rec.attrs["stop_reason"].startswith("calibration"), rec.attrs["stop_reason"]
+            assert s.stress.iloc[-1] < rec.params["calibration_drop_fraction"] * s.stress.max()
+        else:  # the pulls run until no bond path links the clamps (or the stress stays ~0)
+            assert rec.attrs["stop_reason"].startswith("split"), rec.attrs["stop_reason"]
+            assert s.connected.iloc[-1] == 0.0 or "stress below" in rec.attrs["stop_reason"]
         assert 0 < s.bonds_broken.sum() == (rec.datasets["bond_break_time"] >= 0).sum()
         assert s.bonds_intact.iloc[-1] == rec.attrs["bonds_initial"] - s.bonds_broken.sum()
         # the stress rose and came down again after the peak

@@ -43,7 +43,7 @@ def test_tables_and_report_without_yade(smoke_results, tmp_path, monkeypatch):
     monkeypatch.setenv("PATH", _path_without_yade(tmp_path))
     assert shutil.which("yade") is None
     args = ("--configfile", "config/smoke.yaml", str(no_yade), "--config", f"results_dir={smoke_results}")
-    proc = snakemake("--profile", "profiles/default", "--cores", "2", *args, "tables")
+    proc = snakemake("tables", "--profile", "profiles/default", "--cores", "2", *args)
     ran = [line.split()[-1].rstrip(":") for line in proc.stdout.splitlines()
            if line.startswith(("rule ", "localrule "))]
     assert ran, proc.stdout[-3000:]
@@ -59,7 +59,7 @@ def test_tables_and_report_without_yade(smoke_results, tmp_path, monkeypatch):
         assert os.stat(smoke_results / p).st_mtime_ns == mtime, f"{p} was rewritten"
 
     report = tmp_path / "report.html"
-    proc = snakemake("--profile", "profiles/default", *args, "--report", str(report))
+    proc = snakemake("--report", str(report), "--profile", "profiles/default", *args)
     assert report.exists(), proc.stdout[-3000:]
     html = report.read_text(errors="replace")
     assert len(html) > 50_000

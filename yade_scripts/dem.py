@@ -246,7 +246,6 @@ class BondBook:
         self.tan_angle, self.friction, self.criterion = tan_angle, friction, criterion
         self.initial = None
         self.thresholds = {}
-        self.broken_positions = []  # (step, x, y, z) of each bond break seen
 
     def _thresholds(self, i):
         key = (i.id1, i.id2)
