@@ -29,6 +29,7 @@ from analysis.tables import claims_frame, save_figure, write_table  # noqa: E402
 MM = calving.MM
 STUDY_CONTACT_S = {3: 36.0, 5: 41.0, 10: 55.0}  # Section 5.2
 SURFACE, DEEP, ICE = ("R1", "R2", "R3"), ("R4", "R5", "R6"), ("R1", "R2", "R3", "R4")
+STUDY_ICE_ONSET_SPREAD_S = 25.0  # Section 5.3.2: R4 starts ~20-30 s after R1 (200 and 220 m3, h = 5 m)
 
 
 def scenario_name(h, v):
@@ -272,17 +273,28 @@ def claims(metrics, summaries, table14, figures_dir):
         total += 1
         good += all(b >= a for a, b in zip(v, v[1:])) and v[-1] > v[0]
         delays.append(v)
+    mean_delays = np.mean(delays, axis=0) if delays else np.full(len(ICE), np.nan)
+    tf = calving.time_factor(summaries.gravity.iloc[0]) if len(summaries) else float("nan")
+    spread_study_units = (mean_delays[-1] - mean_delays[0]) * tf
+    ordered = good / total if total else float("nan")
+    # The study's R4 starts 20-30 s after its R1 (Figs. 65-66); an order with a spread far below that is
+    # only half of the finding.
+    verdict = verdict_share(ordered) if total else "not testable here"
+    if verdict == "reproduced" and not spread_study_units >= 0.5 * STUDY_ICE_ONSET_SPREAD_S:
+        verdict = "partly reproduced"
     rows.append({
         "claim": "Ice receivers start to oscillate with a delay growing with distance from the fracture",
-        "study": "Figs. 64-66 (h = 5 m): R1 from ~5-10 s, R2 from 20-30 s, R3 from ~40 s, R4 from 30-60 s",
+        "study": ("Figs. 64-66 (h = 5 m): R1 from ~5-10 s, R2 from 20-30 s, R3 from ~40 s, R4 from 30-60 s "
+                  f"(R4 about {STUDY_ICE_ONSET_SPREAD_S:g} s after R1)"),
         "ours": (f"onset after release non-decreasing R1..R4 (and R4 > R1) in {fraction_text(good, total)} "
-                 f"scenarios; mean delays " + ", ".join(f"{x:.3f}" for x in np.mean(delays, axis=0)) + " s"
-                 if delays else "no ice onsets"),
-        "verdict": verdict_share(good / total) if total else "not testable here",
+                 f"scenarios; mean onsets " + ", ".join(f"{x:.3f}" for x in mean_delays) + " s; R4 - R1 = "
+                 f"{spread_study_units:.2f} study-s" if delays else "no ice onsets"),
+        "verdict": verdict,
         "note": ("onset: first |a| >= the onset threshold after release, resolution one sampling interval "
                  f"({summaries.sample_interval_s.iloc[0] * 1e3:.1f} ms); ice receivers "
                  + ", ".join(f"{d:.1f}" for d in ice.groupby("receiver").distance_m.mean().reindex(list(ICE)))
-                 + f" m behind the cliff edge ({fig('onset_times')})"),
+                 + " m behind the cliff edge; our delays are elastic-wave travel times, the study's R4 - R1 is "
+                 f"{STUDY_ICE_ONSET_SPREAD_S / spread_study_units:.0f} x ours in its units ({fig('onset_times')})"),
     })
 
     # 6. ice amplitudes independent of distance (Table 15 text)

@@ -57,7 +57,7 @@ rule calving_tables:
     params:
         reference=lambda wildcards, input: os.path.dirname(input.study[0]),
         tables=lambda wildcards, output: os.path.dirname(output.claims),
-        figures=f"{RESULTS}/figures",
+        figures=lambda wildcards, output: os.path.dirname(output.figures[0]),
         python=PYTHON,
         main_event_fraction=config["calving"]["analysis"]["main_event_fraction"] if scene_enabled("calving") else 0,
         onset_threshold=(config["calving"]["analysis"]["onset_threshold_g"] * config["calving"]["gravity"]

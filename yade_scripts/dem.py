@@ -524,7 +524,10 @@ def run_until(record_every, sample, stops, max_steps, progress_every=10, checkpo
     if checkpoint is not None and checkpoint.enabled:
         _signals["defer"] = True
     while reason is None:
-        O.run(record_every, True)
+        # O.step() in a loop, not O.run(n, True): the latter waits about 40 ms per call (measured),
+        # more than the steps themselves in small scenes.
+        for _ in range(record_every):
+            O.step()
         state = sample()
         n += 1
         for stop in stops:
