@@ -526,7 +526,7 @@ def run_until(record_every, sample, stops, max_steps, progress_every=10, checkpo
     while reason is None:
         # O.step() in a loop, not O.run(n, True): the latter waits about 40 ms per call (measured),
         # more than the steps themselves in small scenes.
-        for _ in range(record_every):
+        for _ in range(min(record_every, max(1, max_steps - O.iter))):  # never past max_steps
             O.step()
         state = sample()
         n += 1

@@ -71,7 +71,8 @@ result = {"mode": mode, "criterion": criterion, "bonds": bonds, "predicted_stiff
           "predicted_strength": strength[drive[2]]}
 if not to_break:
     steps = BREAK_STEPS // 50
-    O.run(steps, True)
+    for _ in range(steps):
+        O.step()
     result["measured_stiffness"] = load() / (rate * steps * O.dt)
 else:
     # a break at the predicted load is reached after about predicted/(stiffness*rate*dt) steps
@@ -80,7 +81,8 @@ else:
     chunk = max(1, int(expected / 2000))
     broken = False
     while O.iter < 3 * expected:
-        O.run(chunk, True)
+        for _ in range(chunk):  # O.step(), not O.run(n, True), which waits ~40 ms per call
+            O.step()
         value = load()
         if value is None:
             broken = True
