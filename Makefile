@@ -13,7 +13,7 @@ CONFIG ?= config/config.yaml
 DEBIAN_PACKAGES := yade python3-h5py python3-numpy python3-venv
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: study test bench tables estimate lint install clean-runs
+.PHONY: study test bench tables ladder estimate lint install clean-runs
 
 install: $(VENV)/.installed .debian-installed
 
@@ -40,6 +40,10 @@ test: install
 
 bench: install
 	$(VENV)/bin/python analysis/benchmark.py --config $(CONFIG)
+
+# Error against run time: every scene's resolution ladder (results/tables/error_vs_runtime*.csv, README.md)
+ladder: install
+	$(SNAKEMAKE) --profile profiles/default --configfile $(CONFIG) --cores $(CORES) ladder
 
 # Rebuild every table and figure from finished records only (no simulation is rerun).
 tables: install

@@ -21,25 +21,32 @@ include: "rules/uniaxial_compression.smk"
 include: "rules/calving.smk"
 include: "rules/brazilian.smk"
 include: "rules/stretching.smk"
+include: "rules/ladder.smk"
+include: "rules/audit.smk"
+include: "rules/stability.smk"
 
 
 rule all:
     default_target: True
     input:
         study_outputs(),
+        audit_outputs(),  # the study's settings against its stability bound (no YADE)
+        stability_outputs(),  # the stability sweep (docs/stability.md; about 6 minutes on one core)
 
 
 rule tables:
     # Rebuilds every table and figure from the records on disk; a missing record is an error, not a rerun.
     input:
         study_outputs(),
+        audit_outputs(),
+        stability_outputs(),
 
 
 # `snakemake tables`: only the rules that make tables and figures stay (as with --allowed-rules), so the
 # records are plain inputs: no simulation or packing reruns whatever changed in scripts, params or
 # yade.executable, and YADE is not needed (tests/test_tables_without_yade.py, docs/cluster.md).
 if "tables" in sys.argv[1:]:
-    _table_outputs = study_outputs()
+    _table_outputs = study_outputs() + audit_outputs() + stability_outputs()
     for _rule in [r for r in workflow.rules if r.name not in ("all", "tables")]:
         if not any(_rule.is_producer(f) for f in _table_outputs):
             del workflow._rules[_rule.name]

@@ -8,7 +8,6 @@ brazilian_load_displacement.png (Fig. 19), brazilian_broken_bonds.png (Fig. 20),
 brazilian_energies.png (Fig. 21), brazilian_gamma.png (Fig. 22), brazilian_scaling.png (Fig. 23)
 and brazilian_broken_disc.png (Fig. 17). Unstable runs are listed but never enter a fit or a claim.
 """
-import argparse
 import os
 
 import matplotlib
@@ -20,7 +19,7 @@ import pandas as pd  # noqa: E402
 from matplotlib.collections import EllipseCollection  # noqa: E402
 
 from analysis import brazilian  # noqa: E402
-from analysis.tables import claims_frame, save_figure, write_table  # noqa: E402
+from analysis.tables import claims_frame, save_figure, table_parser, write_table  # noqa: E402
 
 FIGURES = {"load": "brazilian_load_displacement.png", "bonds": "brazilian_broken_bonds.png",
            "energies": "brazilian_energies.png", "gamma": "brazilian_gamma.png",
@@ -53,7 +52,6 @@ def plot_series(rows, column, ylabel, path, scale=1.0, title=""):
     ax.legend(fontsize=7)
     ax.grid(alpha=0.3)
     save_figure(fig, path)
-    plt.close(fig)
 
 
 def plot_energies(rows, path):
@@ -71,7 +69,6 @@ def plot_energies(rows, path):
         ax.grid(alpha=0.3)
     axes[1].legend(fontsize=7)
     save_figure(fig, path)
-    plt.close(fig)
 
 
 def plot_scaling(table, path):
@@ -94,7 +91,6 @@ def plot_scaling(table, path):
         ax.grid(alpha=0.3)
     axes[0].set_title("Pmax (linear in Rmax/Rmin = linear in 1/Rmin at fixed Rmax)", fontsize=8)
     save_figure(fig, path)
-    plt.close(fig)
 
 
 def plot_discs(rows, path):
@@ -130,15 +126,10 @@ def plot_discs(rows, path):
     if collection is not None:
         fig.colorbar(collection, ax=list(axes[0]), shrink=0.8, label="broken bonds per particle")
     save_figure(fig, path)
-    plt.close(fig)
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--records", nargs="+", required=True)
-    parser.add_argument("--tables", required=True)
-    parser.add_argument("--figures", required=True)
-    a = parser.parse_args()
+    a = table_parser(__doc__, reference=False).parse_args()
     rows = sorted((brazilian.analyse(p) for p in a.records), key=lambda r: r["rmax_over_rmin"])
     table = pd.DataFrame([{k: r[k] for k in SCALING_COLUMNS} for r in rows])
     write_table(table, os.path.join(a.tables, "brazilian_scaling.csv"), os.path.join(a.tables, "brazilian_scaling.md"))

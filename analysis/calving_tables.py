@@ -10,7 +10,6 @@ calving_seismograms_<scenario>.png, calving_snapshots_<scenario>.png, calving_su
 calving_peaks_vs_volume_height.png, calving_onset_times.png, calving_impact_times.png.
 Unstable runs are listed with status 'unstable' and never enter a claim.
 """
-import argparse
 import math
 import os
 
@@ -24,7 +23,7 @@ from matplotlib.collections import EllipseCollection  # noqa: E402
 
 from analysis import calving  # noqa: E402
 from analysis.records import read_record  # noqa: E402
-from analysis.tables import claims_frame, save_figure, write_table  # noqa: E402
+from analysis.tables import claims_frame, save_figure, table_parser, write_table  # noqa: E402
 
 MM = calving.MM
 STUDY_CONTACT_S = {3: 36.0, 5: 41.0, 10: 55.0}  # Section 5.2
@@ -391,7 +390,6 @@ def seismogram_figure(rec, summary, path):
     fig.suptitle(f"Receivers, {scenario_name(summary['height_m'], summary['volume_m3'])}")
     fig.tight_layout()
     save_figure(fig, path)
-    plt.close(fig)
 
 
 def snapshot_figure(rec, summary, path):
@@ -420,7 +418,6 @@ def snapshot_figure(rec, summary, path):
     fig.suptitle(f"Calving, {scenario_name(summary['height_m'], summary['volume_m3'])}: ice white, water blue")
     fig.tight_layout()
     save_figure(fig, path)
-    plt.close(fig)
 
 
 def summary_figures(metrics, summaries, table14, figures):
@@ -440,7 +437,6 @@ def summary_figures(metrics, summaries, table14, figures):
     ax.set_title("Water receivers: surface R1-R3 (o-), deep R4-R6 (s--)")
     ax.legend(fontsize=6, ncol=2)
     save_figure(fig, os.path.join(figures, "calving_surface_attenuation.png"))
-    plt.close(fig)
     # peaks vs volume and height, ours and the study's
     study = study_peaks(table14)
     fig, axes = plt.subplots(2, 2, figsize=(10, 7))
@@ -461,7 +457,6 @@ def summary_figures(metrics, summaries, table14, figures):
             ax.legend(fontsize=6)
     fig.tight_layout()
     save_figure(fig, os.path.join(figures, "calving_peaks_vs_volume_height.png"))
-    plt.close(fig)
     # onset times
     fig, axes = plt.subplots(1, 2, figsize=(11, 4))
     for scen, g in water.groupby("scenario"):
@@ -481,7 +476,6 @@ def summary_figures(metrics, summaries, table14, figures):
     axes[1].legend(fontsize=6)
     fig.tight_layout()
     save_figure(fig, os.path.join(figures, "calving_onset_times.png"))
-    plt.close(fig)
     # impact times
     okc = summaries[summaries.status == "ok"]
     fig, axes = plt.subplots(1, 2, figsize=(11, 4))
@@ -508,15 +502,10 @@ def summary_figures(metrics, summaries, table14, figures):
         axes[1].legend(fontsize=7)
     fig.tight_layout()
     save_figure(fig, os.path.join(figures, "calving_impact_times.png"))
-    plt.close(fig)
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--records", nargs="+", required=True)
-    ap.add_argument("--reference", required=True)
-    ap.add_argument("--tables", required=True)
-    ap.add_argument("--figures", required=True)
+    ap = table_parser(__doc__)
     ap.add_argument("--main-event-fraction", type=float, default=0.25)
     ap.add_argument("--onset-threshold", type=float, default=0.981, help="m/s2")
     a = ap.parse_args(argv)

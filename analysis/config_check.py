@@ -9,6 +9,8 @@ import jsonschema
 import pandas as pd
 import yaml
 
+from yade_scripts.bounds import eq21_bound, pwave_bound  # the formulas the YADE scripts use
+
 
 class ConfigError(ValueError):
     """A config value outside its allowed range (raised before any simulation starts)."""
@@ -64,7 +66,9 @@ def validate_config(config, schema_path, basedir="."):
         schema = yaml.safe_load(f)
     validator = jsonschema.Draft7Validator(schema)
     errors = sorted(validator.iter_errors(config), key=lambda e: list(map(str, e.absolute_path)))
-    problems = [_message(e) for e in errors]
+    # dt_fraction above 1 is judged by time_step_problems (message with dt and the bound; the override)
+    errors = [e for e in errors if not _dt_above_one(e)]
+    problems = [_message(e) for e in errors] + time_step_problems(config, basedir)
     for name, spec in (config.get("packings") or {}).items():
         rr = spec.get("radius_range")
         if isinstance(rr, list) and len(rr) == 2 and all(isinstance(r, (int, float)) for r in rr) and rr[0] > rr[1]:
@@ -96,8 +100,178 @@ def validate_config(config, schema_path, basedir="."):
             load_parameter_sets(config["uniaxial_compression"], basedir)
         except ConfigError as e:
             problems.append(str(e))
+    if not problems:
+        problems += ladder_problems(config, basedir)
+    if not problems:
+        problems += stability_problems(config, basedir)
     if problems:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(problems))
+
+
+# ------------------------------------------------------------------------------------------------
+# Time-step pre-flight (issue 6): the study's bound (Eq. 21) and YADE's P-wave estimate for each run's
+# stiffest material and smallest particle, before any job starts. The YADE scripts check again
+# (dem.choose_time_step) and may only lower dt further (the bonded network's bound).
+
+
+def time_step_bound(materials):
+    """Tightest pre-flight bound over (label, density, young, rmin, rmax) tuples.
+
+    Returns a dict: bound = min(Eq. 21, P-wave) of the tightest material, with both and its label."""
+    best = None
+    for label, density, young, rmin, rmax in materials:
+        eq21, pwave = eq21_bound(density, young, rmin, rmax), pwave_bound(density, young, rmin)
+        entry = {"bound": min(eq21, pwave), "eq21": eq21, "pwave": pwave, "label": label, "density": density,
+                 "young": young, "rmin": rmin, "rmax": rmax}
+        if best is None or entry["bound"] < best["bound"]:
+            best = entry
+    return best
+
+
+def dt_refusal(key, fraction, bound, allow_key):
+    """The message refusing dt = fraction x bound above the bound (names dt, the bound and the keys)."""
+    return (f"config key '{key}': {fraction} gives dt = {fraction * bound['bound']:.4g} s, above the stability "
+            f"bound {bound['bound']:.4g} s = min(Eq. 21 {bound['eq21']:.4g} s, YADE P-wave estimate "
+            f"{bound['pwave']:.4g} s) of {bound['label']} (E = {bound['young']:.4g} Pa, rho = {bound['density']:.4g} "
+            f"kg/m3, Rmin = {bound['rmin']:.4g} m, Rmax = {bound['rmax']:.4g} m); allowed range (0, 1], "
+            f"or set '{allow_key}: true' (stability studies only)")
+
+
+def scene_materials(config, scene, basedir="."):
+    """(label, density, young, rmin, rmax) of every particle material a scene's runs use."""
+    section = config[scene]
+    packings = config.get("packings") or {}
+    if scene == "uniaxial_compression":
+        rmin, rmax = packings[section["packing"]]["radius_range"]
+        sets = load_parameter_sets(section, basedir)
+        return [(f"set {row.set_id}", float(row.density_kg_m3), float(row.micro_young) * section["units"]["young_to_Pa"],
+                 rmin, rmax) for row in sets.itertuples()]
+    if scene == "brazilian":
+        young = section["young"] * section["units"]["young_to_Pa"]
+        return [(f"disc {name}", section["density"], young, *packings[name]["radius_range"])
+                for name in section["packings"]]
+    if scene == "stretching":
+        models = section["models"]
+        chosen = list(models) if section["run_models"] == "all" else section["run_models"]
+        rmin, rmax = packings[section["packing"]]["radius_range"]
+        return [(f"model {m} (normalK as E)", section["density_kg_m3"], models[m] * section["units"]["modulus_to_Pa"],
+                 rmin, rmax) for m in chosen if m in models]
+    if scene == "calving":
+        return [("ice", section["ice"]["density"], section["ice"]["young_Pa"],
+                 *packings[section["ice_packing"]]["radius_range"]),
+                ("water", section["water"]["density"], section["water"]["young_Pa"],
+                 *packings[section["water_packing"]]["radius_range"])]
+    return []
+
+
+DT_SCENES = ("uniaxial_compression", "brazilian", "stretching", "calving")
+
+
+def _dt_above_one(error):
+    """A schema error that only says a scene's dt_fraction is above 1 (time_step_problems judges those)."""
+    path = list(error.absolute_path)
+    return (error.validator == "maximum" and len(path) == 2 and path[0] in DT_SCENES and path[1] == "dt_fraction"
+            and isinstance(error.instance, (int, float)) and error.instance > 1)
+
+
+def time_step_problems(config, basedir="."):
+    """Every scene's dt_fraction against the bound: above 1 only with the scene's allow_dt_above_bound."""
+    problems = []
+    for scene in DT_SCENES:
+        section = config.get(scene)
+        if not isinstance(section, dict):
+            continue
+        fraction = section.get("dt_fraction")
+        if not isinstance(fraction, (int, float)) or fraction <= 1.0 or section.get("allow_dt_above_bound") is True:
+            continue
+        key, allow = f"{scene}.dt_fraction", f"{scene}.allow_dt_above_bound"
+        try:
+            bound = time_step_bound(scene_materials(config, scene, basedir))
+        except Exception:  # another key is broken (reported on its own): no bound to quote
+            bound = None
+        if bound is None:
+            problems.append(f"config key '{key}': {fraction} puts dt above the stability bound (Eq. 21, YADE "
+                            f"P-wave estimate); allowed range (0, 1], or set '{allow}: true' (stability studies only)")
+        else:
+            problems.append(dt_refusal(key, fraction, bound, allow))
+    return problems
+
+
+# ------------------------------------------------------------------------------------------------
+# Stability sweep (rules/stability.smk, docs/stability.md): compression runs at dt_factors x the bound.
+
+
+def stability_case_params(stability, case):
+    """The material and loading parameters of one sweep case: base updated with the case's overrides."""
+    params = dict(stability["base"])
+    params.update(stability["cases"][case] or {})
+    return params
+
+
+def stability_problems(config, basedir="."):
+    """Cross-key rules of the stability sweep: its packing exists; dt factors above 1 need the override."""
+    stability = config.get("stability")
+    if not stability:
+        return []
+    problems = []
+    packings = config.get("packings") or {}
+    if stability["packing"] not in packings:
+        return [f"config key 'stability.packing': {stability['packing']!r} is not one of the packings {sorted(packings)}"]
+    rmin, rmax = packings[stability["packing"]]["radius_range"]
+    if stability["run_cases"] != "all":
+        unknown = [c for c in stability["run_cases"] if c not in stability["cases"]]
+        if unknown:
+            problems.append(f"config key 'stability.run_cases': {unknown} are not cases of stability.cases "
+                            f"{sorted(stability['cases'])}")
+    materials = []
+    for case in stability["cases"]:  # parameter ranges: config/schema.yaml (definitions.stability_params)
+        p = stability_case_params(stability, case)
+        materials.append((f"case {case}", p["density"], p["young_Pa"], rmin, rmax))
+    bound = time_step_bound(materials)
+    if not stability["allow_dt_above_bound"]:
+        for k, factor in enumerate(stability["dt_factors"]):
+            if factor > 1.0:
+                problems.append(dt_refusal(f"stability.dt_factors[{k}]", factor, bound, "stability.allow_dt_above_bound"))
+    return problems
+
+
+def ladder_runs(config, scene, basedir="."):
+    """The base runs a ladder scene may name: what the scene's own section defines."""
+    section = config[scene]
+    if scene == "uniaxial_compression":
+        return list(load_parameter_sets(section, basedir).index)
+    if scene == "brazilian":
+        return list(section["packings"])
+    if scene == "stretching":
+        models = section["models"] if section["run_models"] == "all" else section["run_models"]
+        velocities = [section["calibration_velocity"]] + list(section["velocities"])
+        return [f"{m}_v{1e3 * v:g}" for m in models for v in velocities]
+    return [f"h{h:g}_L{L:g}" for h in section["heights_m"] for L in section["overhangs_m"]]
+
+
+def ladder_problems(config, basedir="."):
+    """Cross-key rules of the ladder: each scene is run by the study, its base run exists, and every axis
+    contains the default config's value (radius scale 1, the scene's dt_fraction, rate factor 1)."""
+    ladder = config.get("ladder") or {}
+    problems = []
+    for scene in ladder.get("scenes", []):
+        spec = ladder.get(scene)
+        key = f"ladder.{scene}"
+        if spec is None:
+            problems.append(f"config key '{key}' is missing (required because ladder.scenes lists it)")
+            continue
+        if scene not in config.get("scenes", []):
+            problems.append(f"config key 'ladder.scenes': {scene!r} is not in scenes {config.get('scenes')}")
+            continue
+        runs = ladder_runs(config, scene, basedir)
+        if spec["run"] not in runs:
+            problems.append(f"config key '{key}.run': {spec['run']!r} is not one of the scene's runs {runs}")
+        for axis, default in (("radius_scales", 1.0), ("dt_fractions", config[scene]["dt_fraction"]),
+                              ("rate_factors", 1.0)):
+            if not any(abs(v - default) < 1e-12 for v in spec[axis]):
+                problems.append(f"config key '{key}.{axis}': {spec[axis]} must contain the default config's "
+                                f"value {default} (the base rung)")
+    return problems
 
 
 def load_parameter_sets(scene, basedir="."):

@@ -10,7 +10,6 @@ stretching_claims.csv and the figures stretching_{k_to_young, stress_strain, kin
 potential_energy, bonds, broken_bonds, max_energies, snapshots}.png. Unstable runs are listed (status)
 but never enter a fit or a claim.
 """
-import argparse
 import json
 import os
 
@@ -23,7 +22,7 @@ import pandas as pd  # noqa: E402
 
 from analysis import stretching  # noqa: E402
 from analysis.records import read_record  # noqa: E402
-from analysis.tables import claims_frame, save_figure, write_table  # noqa: E402
+from analysis.tables import claims_frame, save_figure, table_parser, write_table  # noqa: E402
 
 MPA = 1e-6
 
@@ -333,7 +332,6 @@ def velocity_panels(runs, column, ylabel, path, scale=1.0, per_k=False, logy=Fal
     fig.suptitle(title, fontsize=10)
     fig.tight_layout()
     save_figure(fig, path)
-    plt.close(fig)
 
 
 def broken_rate_figure(runs, path):
@@ -362,7 +360,6 @@ def broken_rate_figure(runs, path):
     fig.suptitle("Bonds broken per second, over 5 record intervals (Fig. 44 analog)", fontsize=10)
     fig.tight_layout()
     save_figure(fig, path)
-    plt.close(fig)
 
 
 def max_energy_figure(strength, path):
@@ -384,7 +381,6 @@ def max_energy_figure(strength, path):
     axes[0].legend(fontsize=7)
     fig.tight_layout()
     save_figure(fig, path)
-    plt.close(fig)
 
 
 def young_figure(runs, young, study_young, analysis, path):
@@ -416,7 +412,6 @@ def young_figure(runs, young, study_young, analysis, path):
     axes[1].grid(alpha=0.3, which="both")
     fig.tight_layout()
     save_figure(fig, path)
-    plt.close(fig)
 
 
 def snapshot_figure(runs, path):
@@ -465,15 +460,10 @@ def snapshot_figure(runs, path):
     fig.suptitle("Cracked plates at the end of the run: fragments (>= 10 particles) in colour", fontsize=9)
     fig.tight_layout()
     save_figure(fig, path)
-    plt.close(fig)
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--records", nargs="+", required=True)
-    ap.add_argument("--reference", required=True)
-    ap.add_argument("--tables", required=True)
-    ap.add_argument("--figures", required=True)
+    ap = table_parser(__doc__)
     ap.add_argument("--analysis", required=True, help="JSON: young_fit, classifier, calibration_velocity, density, "
                                                       "modulus_to_Pa")
     a = ap.parse_args(argv)

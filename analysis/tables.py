@@ -4,6 +4,7 @@ Claims tables (one row per finding of the study) share the columns of CLAIM_COLU
 claim, study (what the study says, with its number where it gives one), ours (our measured figure),
 verdict ('reproduced', 'partly reproduced', 'not reproduced', 'not testable here'), note.
 """
+import argparse
 import os
 
 import pandas as pd
@@ -35,8 +36,22 @@ def claims_frame(rows):
 
 
 def save_figure(fig, path):
-    """Save a matplotlib figure atomically."""
+    """Save a matplotlib figure atomically, then close it."""
+    import matplotlib.pyplot as plt
+
     os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
     tmp = path + ".tmp.png"
     fig.savefig(tmp, dpi=120, bbox_inches="tight")
     os.replace(tmp, path)
+    plt.close(fig)
+
+
+def table_parser(doc, reference=True):
+    """Command line shared by the table scripts: --records, [--reference], --tables, --figures."""
+    parser = argparse.ArgumentParser(description=doc.strip().split("\n")[0])
+    parser.add_argument("--records", nargs="+", required=True, help="HDF5 records of finished runs")
+    if reference:
+        parser.add_argument("--reference", required=True, help="folder of the study's tables (CSV)")
+    parser.add_argument("--tables", required=True, help="folder for the CSV and Markdown tables")
+    parser.add_argument("--figures", required=True, help="folder for the PNG figures")
+    return parser

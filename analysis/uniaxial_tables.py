@@ -7,7 +7,6 @@ Writes uniaxial_micro_macro.{csv,md}, uniaxial_energy_shares.{csv,md}, uniaxial_
 figures uniaxial_stress_strain_{940,2260}.png, uniaxial_energy_shares.png,
 uniaxial_micro_vs_macro_young.png. Unstable runs are listed but never enter a fit or a claim.
 """
-import argparse
 import os
 
 import matplotlib
@@ -19,7 +18,7 @@ import pandas as pd  # noqa: E402
 
 from analysis import uniaxial  # noqa: E402
 from analysis.records import read_record  # noqa: E402
-from analysis.tables import claims_frame, save_figure, write_table  # noqa: E402
+from analysis.tables import claims_frame, save_figure, table_parser, write_table  # noqa: E402
 
 MPA, GPA = 1e6, 1e9
 
@@ -226,7 +225,6 @@ def plot_stress_strain(records, density, path):
     else:
         ax.text(0.5, 0.5, "no sample broke", transform=ax.transAxes, ha="center")
     save_figure(fig, path)
-    plt.close(fig)
 
 
 def plot_energy(energy, path):
@@ -245,7 +243,6 @@ def plot_energy(energy, path):
     axes[1].set_xticks(x + 0.4)
     axes[1].set_xticklabels(data.set_id, rotation=90, fontsize=7)
     save_figure(fig, path)
-    plt.close(fig)
 
 
 def plot_young(micro_macro, path):
@@ -260,16 +257,10 @@ def plot_young(micro_macro, path):
     ax.set_ylabel("macro Young's modulus [GPa]")
     ax.legend(fontsize=7)
     save_figure(fig, path)
-    plt.close(fig)
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--records", nargs="+", required=True)
-    parser.add_argument("--reference", required=True)
-    parser.add_argument("--tables", required=True)
-    parser.add_argument("--figures", required=True)
-    args = parser.parse_args()
+    args = table_parser(__doc__).parse_args()
 
     macro_ref, potential_ref, kinetic_ref = study_tables(args.reference)
     results = [uniaxial.analyse(p) for p in args.records]

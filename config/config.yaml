@@ -201,3 +201,52 @@ calving:
   analysis:
     main_event_fraction: 0.25     # main event: first to last sample with |a| >= this x the receiver's peak
     onset_threshold_g: 0.1        # onset: first sample after the trigger with |a| >= this x g (every receiver)
+
+ladder:
+  # Error against run time (issue 6; `snakemake ladder`, not in the default target): one run per scene,
+  # each axis varied alone around the default config (radius scale 1, the scene's dt_fraction, rate 1),
+  # plus the finest rung of all three axes at once, which is the reference of the errors.
+  # radius_scales multiply every radius of the scene's packing(s) (coarser > 1 > finer); rate_factors
+  # multiply the loading velocity (compression: velocity_over_c and velocity_per_strength). seeds: the base
+  # rung again on packings of other seeds, the scatter between realizations that an error is read against.
+  scenes: [uniaxial_compression, brazilian, stretching, calving]
+  tolerance: 0.05                 # cheapest rung within 5 % of the reference (error_vs_runtime_cheapest.csv)
+  uniaxial_compression: {run: d2260_t07, radius_scales: [1.5, 1.0, 0.7], dt_fractions: [0.25, 0.5, 0.9], rate_factors: [0.5, 1.0, 2.0], seeds: [2, 3]}
+  brazilian: {run: brazilian_g200, radius_scales: [1.4, 1.0, 0.7], dt_fractions: [0.25, 0.5, 0.9], rate_factors: [0.5, 1.0, 2.0], seeds: [2, 3]}
+  # stretching: model F at 5 mm/s, whose dt is set by stability (not by max_strain_per_step), so dt_fraction acts
+  stretching: {run: F_v5, radius_scales: [1.4, 1.0, 0.75], dt_fractions: [0.25, 0.5, 0.9], rate_factors: [0.5, 1.0, 2.0], seeds: [2, 3]}
+  # calving is loaded by gravity: no rate axis. R1's peak comes at the impact: 1 s after it is enough.
+  # No seed rungs: each would need its own water settling (about a minute) besides the run.
+  calving: {run: h5_L10, radius_scales: [1.3, 1.0, 0.8], dt_fractions: [0.25, 0.5, 0.9], rate_factors: [1.0], overrides: {after_impact_s: 1.0}}
+
+stability:
+  # Numerical-stability sweep (issue 6; rules/stability.smk, docs/stability.md): short runs of the compression
+  # scene, one per case and dt factor, dt = factor x min(Eq. 21, YADE P-wave estimate) of the case's material
+  # and the packing's radius range (the bonded network's bound is recorded, not applied). The other scene
+  # keys (ramp, friction, criterion, ...) are those of uniaxial_compression.
+  packing: uniaxial_cylinder
+  max_steps: 10000                # planned steps of each run: stability, not failure. A blow-up is caught 14-76 steps in
+                                  # (docs/stability.md): within the watchdog's 1 % for plans of 7,600+ steps
+  records_per_transit: 4          # records per P-wave transit of the sample (energy balance, E_released)
+  dt_factors: [0.5, 0.6, 0.7, 0.9, 1.0, 1.2, 2.0]   # x min(Eq. 21, P-wave); 0.6 and 0.7 bracket the network bound (~0.61)
+  allow_dt_above_bound: true      # the override: without it factors above 1 are refused before any job starts
+  imbalance_tolerance: 0.01       # a run that stays 'ok' but whose energy imbalance exceeds 1 % is flagged
+  base:                           # the stiffest set of Tables 2 and 4 (E = 1e6 MPa), undamped
+    density: 2260.0
+    young_Pa: 1.0e+12
+    poisson: 0.25
+    cohesion_Pa: 1.0e+10
+    tan_angle: 1.0
+    damping: 0.0                  # no damping (the default study's value too)
+    velocity_over_c: 2.0e-4       # the compression scene's cap ...
+    velocity_per_strength: 0.1    # ... and its cohesion/E rule
+  cases:                          # overrides of base ({}: base itself); names [A-Za-z0-9.]
+    stiff: {}
+    nu0.5: {poisson: 0.5}
+    nu0.15: {poisson: 0.15}
+    C1e6: {cohesion_Pa: 1.0e+6}   # cohesion over five decades (1e6 to 1e11 Pa with base 1e10)
+    C1e8: {cohesion_Pa: 1.0e+8}
+    C1e11: {cohesion_Pa: 1.0e+11}
+    tan0: {tan_angle: 0.0}
+    vmax: {velocity_over_c: 2.0e-3, velocity_per_strength: 100.0}   # 10 x the compression cap (the Brazilian scene's v/c)
+  run_cases: all                  # or a list of case names

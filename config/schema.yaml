@@ -6,6 +6,32 @@ additionalProperties: false
 definitions:
   fraction01: {type: number, exclusiveMinimum: 0, maximum: 1}
   positive: {type: number, exclusiveMinimum: 0}
+  ladder_scene:
+    type: object
+    required: [run, radius_scales, dt_fractions, rate_factors]
+    additionalProperties: false
+    properties:
+      run: {type: string, description: the base run (compression set_id, Brazilian packing, stretching <model>_v<mm/s>, calving h<H>_L<L>)}
+      radius_scales:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, minimum: 0.3, maximum: 3, description: factor on every radius of the packing}
+      dt_fractions:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0, maximum: 1}
+      rate_factors:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, minimum: 0.05, maximum: 20, description: factor on the loading velocity}
+      seeds:
+        type: array
+        uniqueItems: true
+        items: {type: integer, minimum: 0, description: packing seeds of extra base rungs (scatter between realizations)}
+      overrides: {type: object, description: run parameters set for every rung (e.g. after_impact_s)}
   resources:
     type: object
     properties:
@@ -308,3 +334,61 @@ properties:
         properties:
           main_event_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
           onset_threshold_g: {type: number, exclusiveMinimum: 0, maximum: 1000, description: "|a| / g that marks an onset"}
+  ladder:
+    type: object
+    required: [scenes, tolerance]
+    additionalProperties: false
+    properties:
+      scenes:
+        type: array
+        uniqueItems: true
+        items: {enum: [uniaxial_compression, brazilian, stretching, calving]}
+      tolerance: {type: number, exclusiveMinimum: 0, maximum: 1}
+      uniaxial_compression: {$ref: "#/definitions/ladder_scene"}
+      brazilian: {$ref: "#/definitions/ladder_scene"}
+      stretching: {$ref: "#/definitions/ladder_scene"}
+      calving: {$ref: "#/definitions/ladder_scene"}
+  stability:
+    # Numerical-stability sweep (rules/stability.smk, docs/stability.md): short compression runs per case
+    # at each dt factor. Parameter ranges of base and cases: definitions.params below.
+    type: object
+    additionalProperties: false
+    required: [packing, max_steps, records_per_transit, dt_factors, allow_dt_above_bound, imbalance_tolerance, base, cases,
+               run_cases]
+    definitions:
+      params:
+        type: object
+        additionalProperties: false
+        properties:
+          density: {type: number, exclusiveMinimum: 0, maximum: 100000, description: kg/m3}
+          young_Pa: {type: number, exclusiveMinimum: 0, maximum: 1.0e+13, description: bond Young's modulus (Pa)}
+          poisson: {type: number, exclusiveMinimum: -1, maximum: 0.5}
+          cohesion_Pa: {type: number, exclusiveMinimum: 0, maximum: 1.0e+13}
+          tan_angle: {type: number, minimum: 0, maximum: 10}
+          damping: {type: number, minimum: 0, exclusiveMaximum: 1}
+          velocity_over_c: {type: number, exclusiveMinimum: 0, maximum: 0.1}
+          velocity_per_strength: {type: number, exclusiveMinimum: 0, maximum: 100}
+    properties:
+      packing: {type: string, description: a key of packings (a cylinder; the compression scene)}
+      max_steps: {type: integer, minimum: 100, maximum: 1000000, description: planned steps of each run}
+      records_per_transit: {type: number, exclusiveMinimum: 0, maximum: 1000}
+      dt_factors:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0, maximum: 10, description: "dt / min(Eq. 21, P-wave)"}
+      allow_dt_above_bound: {type: boolean, description: "the override: dt factors above 1 are refused without it"}
+      imbalance_tolerance: {type: number, exclusiveMinimum: 0, maximum: 1, description: "|energy imbalance| that flags a run"}
+      base:
+        allOf:
+          - {$ref: "#/properties/stability/definitions/params"}
+          - required: [density, young_Pa, poisson, cohesion_Pa, tan_angle, damping, velocity_over_c, velocity_per_strength]
+      cases:
+        type: object
+        minProperties: 1
+        propertyNames: {pattern: "^[A-Za-z0-9.]+$"}
+        additionalProperties: {$ref: "#/properties/stability/definitions/params"}
+      run_cases:
+        oneOf:
+          - {const: all}
+          - {type: array, items: {type: string}, minItems: 1, uniqueItems: true, description: names under stability.cases}

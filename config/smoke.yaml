@@ -59,3 +59,12 @@ calving:                          # only what differs from config.yaml: the scen
 stretching:                       # only what differs from config.yaml: the weakest and the stiffest model
   run_models: [A, G]
   velocities: [5.0e-2]
+
+ladder:                           # a tiny compression ladder (tests/test_error_vs_runtime.py runs `snakemake ladder`)
+  scenes: [uniaxial_compression]
+  uniaxial_compression: {run: d2260_t07, radius_scales: [1.25, 1.0, 0.9], dt_fractions: [0.5, 0.9], rate_factors: [1.0, 2.0], seeds: []}
+
+stability:                        # a 2-run sweep on the smoke cylinder: one stable, one stopped by the watchdog
+  run_cases: [stiff]
+  dt_factors: [0.5, 2.0]
+  max_steps: 3000

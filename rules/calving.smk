@@ -2,10 +2,13 @@ rule calving_settle:
     # The water settled under gravity in its tank before any ice is placed; cached like a packing.
     input:
         packing=packing_file(config["calving"]["water_packing"]) if scene_enabled("calving") else [],
+        scene="yade_scripts/calving_settle.py",
+        shared="yade_scripts/dem.py",
     output:
         settled=calving_water_settled() if scene_enabled("calving") else [],
     params:
         run=calving_settle_params,
+        yade=YADE,
     log:
         f"{RESULTS}/logs/calving/settle.log",
     benchmark:
@@ -14,7 +17,7 @@ rule calving_settle:
     resources:
         **resources_for("calving_settle"),
     shell:
-        "{YADE} -n -j{threads} -x yade_scripts/calving_settle.py --packing {input.packing}"
+        "{params.yade} -n -j{threads} -x {input.scene} --packing {input.packing}"
         " --params {params.run:q} --out {output.settled} > {log} 2>&1"
 
 
@@ -23,12 +26,15 @@ rule calving_run:
     input:
         ice=packing_file(config["calving"]["ice_packing"]) if scene_enabled("calving") else [],
         water=calving_water_settled() if scene_enabled("calving") else [],
+        scene=["yade_scripts/calving.py", "yade_scripts/calving_receivers.py"],
+        shared="yade_scripts/dem.py",
     output:
         record=f"{RESULTS}/runs/calving/{{scenario}}.h5",
     wildcard_constraints:
         scenario=r"h[0-9.]+_L[0-9.]+",
     params:
         run=calving_run_params,
+        yade=YADE,
     log:
         f"{RESULTS}/logs/calving/{{scenario}}.log",
     benchmark:
@@ -37,7 +43,7 @@ rule calving_run:
     resources:
         **resources_for("calving_run"),
     shell:
-        "{YADE} -n -j{threads} -x yade_scripts/calving.py --ice {input.ice} --water {input.water}"
+        "{params.yade} -n -j{threads} -x {input.scene[0]} --ice {input.ice} --water {input.water}"
         " --params {params.run:q} --out {output.record} > {log} 2>&1"
 
 

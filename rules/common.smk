@@ -283,6 +283,148 @@ def stretching_outputs():
     return tables + [f"{RESULTS}/figures/stretching_{name}.png" for name in STRETCHING_FIGURES]
 
 
+# ------------------------------------------------------------------------------------------------
+# Error against run time (rules/ladder.smk, issue 6): one base run per scene, varied along three axes
+# (particle size, dt fraction, loading rate) one at a time, plus the finest rung of all three at once.
+
+LADDER = config.get("ladder", {})
+LADDER_SCENES = [s for s in LADDER.get("scenes", []) if scene_enabled(s)]
+# The packing(s) each ladder scene scales: config key in the scene's section.
+LADDER_PACKING_KEYS = {"uniaxial_compression": ["packing"], "brazilian": None, "stretching": ["packing"],
+                       "calving": ["ice_packing", "water_packing"]}
+
+
+def ladder_rung_id(scale, dt_fraction, rate, seed=None):
+    rung = f"r{scale:g}_dt{dt_fraction:g}_v{rate:g}"
+    return rung if seed is None else f"{rung}_s{seed}"
+
+
+def ladder_base(scene):
+    """(radius scale, dt fraction, rate factor) of the scene's base rung: the default config's run."""
+    return 1.0, float(config[scene]["dt_fraction"]), 1.0
+
+
+def ladder_rungs(scene):
+    """Rung id -> (radius scale, dt fraction, rate factor, packing seed or None for the config's own).
+
+    Each axis varied alone around the base, the finest rung of all three axes at once, and the base rung
+    on packings of other seeds (the scatter between realizations, against which the errors are read).
+    """
+    spec = LADDER[scene]
+    base = ladder_base(scene)
+    rungs = {}
+    for axis, values in enumerate((spec["radius_scales"], spec["dt_fractions"], spec["rate_factors"])):
+        for value in values:
+            rung = list(base)
+            rung[axis] = float(value)
+            rungs[ladder_rung_id(*rung)] = tuple(rung) + (None,)
+    finest = (min(spec["radius_scales"]), min(spec["dt_fractions"]), min(spec["rate_factors"]))
+    rungs[ladder_rung_id(*finest)] = finest + (None,)
+    for seed in spec.get("seeds", []):
+        rungs[ladder_rung_id(*base, seed)] = base + (int(seed),)
+    return rungs
+
+
+def ladder_reference_rung(scene):
+    spec = LADDER[scene]
+    return ladder_rung_id(min(spec["radius_scales"]), min(spec["dt_fractions"]), min(spec["rate_factors"]))
+
+
+def ladder_base_packings(scene):
+    """Config names of the packings a ladder scene scales (the Brazilian run names its own packing)."""
+    keys = LADDER_PACKING_KEYS[scene]
+    return [LADDER[scene]["run"]] if keys is None else [config[scene][k] for k in keys]
+
+
+def ladder_packing_spec(name, scale, seed=None):
+    spec = dict(config["packings"][name])
+    spec["radius_range"] = [r * scale for r in spec["radius_range"]]
+    if seed is not None:
+        spec["seed"] = seed
+    return spec
+
+
+for _scene in LADDER_SCENES:  # the rungs' packings join PACKINGS, so rule `packing` makes them
+    for _name in ladder_base_packings(_scene):
+        for _scale, _, _, _seed in ladder_rungs(_scene).values():
+            _spec = ladder_packing_spec(_name, _scale, _seed)
+            PACKINGS[packing_id(_spec)] = _spec
+
+
+def ladder_packing_file(scene, which=0):
+    """Input function: the packing of a rung (`which` indexes ladder_base_packings)."""
+    def packing(wildcards):
+        scale, _, _, seed = ladder_rungs(scene)[wildcards.rung]
+        spec = ladder_packing_spec(ladder_base_packings(scene)[which], scale, seed)
+        return f"{RESULTS}/packings/{packing_id(spec)}.h5"
+    return packing
+
+
+def ladder_water_settled(wildcards):
+    scale, _, _, seed = ladder_rungs("calving")[wildcards.rung]
+    if scale == 1.0 and seed is None:
+        return calving_water_settled()  # the default study's own settled water
+    spec = ladder_packing_spec(config["calving"]["water_packing"], scale, seed)
+    return f"{RESULTS}/packings/ladder/calving_water_settled_{packing_id(spec)}.h5"
+
+
+def ladder_run_params(scene):
+    """Params function of a rung: the base run's own parameters with the rung's dt fraction and rate."""
+    from types import SimpleNamespace
+
+    base_run = LADDER[scene]["run"]
+    def params(wildcards):
+        scale, dt_fraction, rate, seed = ladder_rungs(scene)[wildcards.rung]
+        if scene == "uniaxial_compression":
+            p = json.loads(uniaxial_run_params(SimpleNamespace(set_id=base_run)))
+            p["velocity_over_c"] *= rate
+            p["velocity_per_strength"] *= rate
+        elif scene == "brazilian":
+            p = json.loads(brazilian_run_params(SimpleNamespace(run_id=base_run)))
+            p["radius_range"] = ladder_packing_spec(base_run, scale)["radius_range"]
+            p["velocity_over_c"] *= rate
+        elif scene == "stretching":
+            model, vlabel = base_run.split("_v")
+            p = json.loads(stretching_run_params(SimpleNamespace(model=model, vlabel=vlabel)))
+            p["velocity"] *= rate
+        else:
+            p = json.loads(calving_run_params(SimpleNamespace(scenario=base_run)))
+        p.update(LADDER[scene].get("overrides", {}))
+        p.update({"dt_fraction": dt_fraction, "ladder_rung": wildcards.rung, "ladder_radius_scale": scale,
+                  "ladder_rate_factor": rate})
+        if seed is not None:
+            p["seed"] = seed
+        return json.dumps(p, sort_keys=True)
+    return params
+
+
+def ladder_analysis_params():
+    """What analysis/error_vs_runtime.py needs per scene besides the records (JSON)."""
+    spec = {}
+    for scene in LADDER_SCENES:
+        spec[scene] = {"reference": ladder_reference_rung(scene), "base": ladder_rung_id(*ladder_base(scene)),
+                       "tolerance": LADDER["tolerance"]}
+        if scene == "stretching":
+            spec[scene]["young_fit"] = config["stretching"]["young_fit"]
+    return json.dumps(spec, sort_keys=True)
+
+
+def ladder_records(scene):
+    return expand(f"{RESULTS}/runs/ladder/{scene}/{{rung}}.h5", rung=list(ladder_rungs(scene)))
+
+
+def ladder_benchmarks(scene):
+    return expand(f"{RESULTS}/benchmarks/ladder/{scene}/{{rung}}.tsv", rung=list(ladder_rungs(scene)))
+
+
+def ladder_outputs():
+    if not LADDER_SCENES:
+        return []
+    return ([f"{RESULTS}/tables/error_vs_runtime.csv", f"{RESULTS}/tables/error_vs_runtime.md",
+             f"{RESULTS}/tables/error_vs_runtime_cheapest.csv", f"{RESULTS}/tables/error_vs_runtime_cheapest.md"]
+            + [f"{RESULTS}/figures/error_vs_runtime_{scene}.png" for scene in LADDER_SCENES])
+
+
 def study_outputs():
     outputs = []
     if scene_enabled("uniaxial_compression"):
@@ -294,3 +436,54 @@ def study_outputs():
     if scene_enabled("stretching"):
         outputs += stretching_outputs()
     return outputs
+
+
+# ------------------------------------------------------------------------------------------------
+# Stability sweep (rules/stability.smk, issue 6, docs/stability.md): one short compression run per
+# (case, dt factor) of config `stability`; dt = factor x min(Eq. 21, YADE P-wave estimate).
+
+STABILITY = config.get("stability") or {}
+
+
+def stability_run_id(case, factor):
+    return f"{case}_dt{factor:g}"
+
+
+STABILITY_CASES = [c for c in STABILITY.get("cases", {})
+                   if STABILITY.get("run_cases") == "all" or c in STABILITY.get("run_cases", [])]
+STABILITY_RUNS = {stability_run_id(case, float(f)): (case, float(f))
+                  for case in STABILITY_CASES for f in STABILITY.get("dt_factors", [])}
+STABILITY_RUN_PATTERN = "|".join(r.replace(".", "[.]") for r in STABILITY_RUNS) or "no_stability_runs"
+
+
+def stability_run_params(wildcards):
+    """Flat, SI run parameters of one sweep run for yade_scripts/uniaxial_compression.py (JSON)."""
+    from analysis.config_check import stability_case_params
+
+    case, factor = STABILITY_RUNS[wildcards.run]
+    scene = config["uniaxial_compression"]
+    params = {k: scene[k] for k in (
+        "friction", "ramp_transits", "strain_cap", "stop_drop_fraction", "bond_detection_factor", "criterion",
+        "eq17_every")}
+    params.update(stability_case_params(STABILITY, case))
+    params.update({
+        "set_id": wildcards.run,
+        "stability_case": case,
+        "dt_fraction": factor,
+        "allow_dt_above_bound": STABILITY["allow_dt_above_bound"],
+        "network_bound": False,  # dt stays factor x min(Eq. 21, P-wave); the network's bound is recorded
+        "max_steps": STABILITY["max_steps"],
+        "records_per_transit": STABILITY["records_per_transit"],
+        "seed": config["packings"][STABILITY["packing"]]["seed"],
+    })
+    return json.dumps(params, sort_keys=True)
+
+
+def stability_records():
+    return expand(f"{RESULTS}/runs/stability/{{run}}.h5", run=list(STABILITY_RUNS))
+
+
+def stability_outputs():
+    if not STABILITY_RUNS:
+        return []
+    return [f"{RESULTS}/tables/stability.csv", f"{RESULTS}/tables/stability.md"]

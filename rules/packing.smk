@@ -4,6 +4,8 @@ rule packing:
         script="packing/make_packing.py",  # a changed packer remakes the packings
     output:
         packing=f"{RESULTS}/packings/{{packing_id}}.h5",
+    wildcard_constraints:
+        packing_id="[^/]+",
     params:
         spec=lambda wildcards: PACKINGS[wildcards.packing_id],
         dims=lambda wildcards: " ".join(str(d) for d in PACKINGS[wildcards.packing_id]["dims"]),

@@ -9,10 +9,20 @@ import subprocess
 import sys
 
 import pytest
+import yaml
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SNAKEMAKE = os.path.join(os.path.dirname(sys.executable), "snakemake")
 YADE = shutil.which("yade")
+
+
+def default_config(**section_changes):
+    """config/config.yaml as a dict, each `section={key: value, ...}` merged into that section."""
+    with open(os.path.join(ROOT, "config", "config.yaml")) as f:
+        config = yaml.safe_load(f)
+    for section, changes in section_changes.items():
+        config[section].update(changes)
+    return config
 
 
 def run_yade(script, *args, cwd=None, timeout=600):

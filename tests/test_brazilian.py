@@ -10,9 +10,8 @@ import sys
 import numpy as np
 import pandas as pd
 import pytest
-import yaml
 
-from conftest import ROOT, snakemake
+from conftest import ROOT, default_config
 
 sys.path.insert(0, ROOT)
 from analysis import brazilian  # noqa: E402
@@ -60,11 +59,8 @@ def test_nucleation_takes_the_first_one_percent():
     assert site["nucleation_site"] == "near the plates"
 
 
-def merged_config(**brazilian_changes):
-    with open(os.path.join(ROOT, "config", "config.yaml")) as f:
-        config = yaml.safe_load(f)
-    config["brazilian"].update(brazilian_changes)
-    return config
+def merged_config(**changes):
+    return default_config(brazilian=changes)
 
 
 def test_config_checks_name_the_key():
@@ -87,12 +83,11 @@ def test_config_checks_name_the_key():
 
 
 @pytest.fixture(scope="module")
-def brazilian_smoke(tmp_path_factory):
-    """The smoke config's two tiny discs through Snakemake (Brazilian targets only); its results dir."""
-    results = tmp_path_factory.mktemp("brazilian_smoke") / "results"
-    snakemake("--cores", "2", *[str(results / t) for t in TARGETS], "--configfile", "config/smoke.yaml",
-              "--config", f"results_dir={results}")
-    return results
+def brazilian_smoke(smoke_results):
+    """The smoke study's results dir: conftest's session fixture runs every scene of config/smoke.yaml once."""
+    missing = [t for t in TARGETS if not (smoke_results / t).exists()]
+    assert not missing, f"the smoke study did not make {missing}"
+    return smoke_results
 
 
 def smoke_records(results):

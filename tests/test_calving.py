@@ -9,9 +9,8 @@ import sys
 import numpy as np
 import pandas as pd
 import pytest
-import yaml
 
-from conftest import ROOT, run_yade_json, snakemake
+from conftest import ROOT, default_config, run_yade_json
 
 sys.path.insert(0, ROOT)
 from analysis import calving  # noqa: E402
@@ -55,15 +54,12 @@ def test_study_unit_map():
 
 
 def merged_config(**changes):
-    with open(os.path.join(ROOT, "config", "config.yaml")) as f:
-        config = yaml.safe_load(f)
-    config["calving"].update(changes)
-    return config
+    return default_config(calving=changes)
 
 
 def test_config_checks_name_the_key():
     validate_config(merged_config(), SCHEMA, ROOT)
-    with pytest.raises(ConfigError, match=r"'calving.dt_fraction': 1.5 is outside the allowed range \(0, 1\]"):
+    with pytest.raises(ConfigError, match=r"'calving.dt_fraction': 1.5 gives dt = .* above the stability bound .*allowed range \(0, 1\]"):
         validate_config(merged_config(dt_fraction=1.5), SCHEMA, ROOT)
     config = merged_config()
     config["calving"]["ice"]["poisson"] = 0.7
@@ -83,12 +79,11 @@ def test_config_checks_name_the_key():
 
 
 @pytest.fixture(scope="module")
-def calving_smoke(tmp_path_factory):
-    """The smoke config's calving scenario through Snakemake (calving targets only); its results dir."""
-    results = tmp_path_factory.mktemp("calving_smoke") / "results"
-    snakemake("--cores", "2", *[str(results / t) for t in TARGETS], "--configfile", "config/smoke.yaml",
-              "--config", f"results_dir={results}")
-    return results
+def calving_smoke(smoke_results):
+    """The smoke study's results dir: conftest's session fixture runs every scene of config/smoke.yaml once."""
+    missing = [t for t in TARGETS if not (smoke_results / t).exists()]
+    assert not missing, f"the smoke study did not make {missing}"
+    return smoke_results
 
 
 def smoke_record(results):

@@ -9,7 +9,7 @@ in content as the ones the full run made.
 import os
 import shutil
 
-from conftest import ROOT, snakemake
+from conftest import snakemake
 from test_slurm_profile import _files, _table
 
 

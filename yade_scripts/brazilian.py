@@ -118,6 +118,10 @@ def sample():
         "Ek_linear": kinetic["Ek_linear"], "Ek_rotational": kinetic["Ek_rotational"],
         "E_bond": e_bond, "E_contact": energies["E_contacts"], "E_plate": e_plate,
         "W_external": work["W"],
+        # energy balance (analysis/energy_balance.py): W = kinetic + E_bond + E_contact + E_plate + these
+        "E_damping": O.energy["nonviscDamp"] if "nonviscDamp" in O.energy.keys() else 0.0,
+        "E_friction": O.energy["shearDissip"] if "shearDissip" in O.energy.keys() else 0.0,
+        "E_released": energies["E_released"],
     }
     row["Gamma"] = row["W_external"] - (row["Ek_linear"] + row["Ek_rotational"] + e_bond
                                         + row["E_contact"] + e_plate)
@@ -126,7 +130,8 @@ def sample():
 
 
 record = dem.Record(["step", "time", "displacement", "load", "load_lower", "bonds_broken", "Ek_linear",
-                     "Ek_rotational", "E_bond", "E_contact", "E_plate", "W_external", "Gamma"])
+                     "Ek_rotational", "E_bond", "E_contact", "E_plate", "W_external", "Gamma", "E_damping",
+                     "E_friction", "E_released"])
 volume = math.pi * disc_radius ** 2 * thickness
 watchdog = dem.Watchdog(speed, energy_floor=0.5 * E * volume * 1e-12)
 strength = dem.PeakDrop(p["stop_drop_fraction"])
@@ -169,6 +174,8 @@ record.write(args.out, dem.provenance(p, timestep, {
     "wave_transit_time": transit,
     "ramp_time": ramp_time,
     "record_every": record_every,
+    **dem.energy_balance(record, terms=("Ek_linear", "Ek_rotational", "E_bond", "E_contact", "E_plate", "E_damping",
+                                        "E_friction", "E_released")),
     **checkpoint.provenance(),
 }), extra_datasets={
     "breaks": np.array(track["breaks"], dtype=float).reshape(-1, 5),

@@ -153,7 +153,7 @@ newton = [e for e in O.engines if isinstance(e, NewtonIntegrator)][0]
 newton.damping = p["preload"]["damping"]
 ek_scale = sum(O.bodies[i].state.mass for i in ice_ids + water_ids) * gravity * ly
 while True:
-    O.run(sample_steps, True)
+    dem.advance(sample_steps)
     ek = sum(0.5 * O.bodies[i].state.mass * O.bodies[i].state.vel.squaredNorm() for i in ice_ids + water_ids)
     if not math.isfinite(ek):
         raise SystemExit("unstable during preload")

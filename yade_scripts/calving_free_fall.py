@@ -29,7 +29,7 @@ steps = max(1, int(round(1.0 / (rate * dt))))
 receivers = Receivers(["probe"], [body], steps * dt)
 rows = []
 for _ in range(50):
-    O.run(steps, True)
+    dem.advance(steps)
     rows.append(receivers.sample())
 print("RESULT " + json.dumps({
     "g": g, "interval": steps * dt, "steps_per_sample": steps, "time": O.time,

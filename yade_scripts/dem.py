@@ -21,6 +21,9 @@ from yade import utils
 from yade.minieigenHP import Vector3
 import yade.config
 
+# plain Python, shared with analysis/ (dem.py is imported from yade_scripts/, which is on sys.path)
+from bounds import eq21_bound, nrot_bond_stiffness, pwave_bound  # noqa: E402,F401
+
 # ---------------------------------------------------------------------------------------------
 # Command line: every scene script is `yade -n -jN -x <scene>.py --params P.json --out R.h5 ...`
 
@@ -233,19 +236,35 @@ def break_bond(phys, friction):
 
 
 class BondBook:
-    """Counts intact bonds and gives contacts formed by breakage the frictional coefficient.
+    """Counts intact bonds, sums their elastic energies and the energy released by broken ones.
 
     YADE has one friction coefficient per contact and uses it both in the bond's shear strength
     (tan phi of Eq. 18) and, after a shear break, as the contact's friction; this resets broken
     contacts to the study's dynamic friction each time it is called. With criterion 'eq17' it also
     applies the study's combined criterion (Eq. 17) and breaks the bonds that reach it.
+
+    Energy released by broken bonds (YADE does not track it): the elastic energy a bond held when it
+    broke minus what the same pair still holds as a frictional contact. Bonds broken here (eq17) are
+    counted exactly, at the break. Bonds YADE breaks between two calls (criterion 'yade') are found
+    at the next call and estimated from their state at the last call where they were intact (see
+    _released_at_break), minus the pair's contact energy now and minus the share YADE books itself
+    as shearDissip. Between calls this is close to a lower bound (bonds gain energy up to their
+    break). Measured on the fastest sweep case (v/c 2e-3, 2,200 of 4,932 bonds broken): final
+    imbalance +3.0 % with update() every 42 steps (the records), +0.69 % every 2 steps; with the
+    energy at the last call alone -2.0 % every 2 steps (YADE's share counted twice), and with every
+    break at its threshold -14 % every 42 steps. Call `update()` often where it matters.
     """
+
+    NEAR_THRESHOLD = 0.9  # see _released_at_break
 
     def __init__(self, E, nu, cohesion, tan_angle, friction, criterion):
         self.E, self.nu, self.cohesion = E, nu, cohesion
         self.tan_angle, self.friction, self.criterion = tan_angle, friction, criterion
         self.initial = None
         self.thresholds = {}
+        # (id1, id2) -> (energy, En, Es, Eb, Et, Fn, kn, ks, Fr0, Fs0, tan phi) of each bond intact at the last call
+        self.last_energy = {}
+        self.released = 0.0    # energy released by broken bonds so far (J)
 
     def _thresholds(self, i):
         key = (i.id1, i.id2)
@@ -255,17 +274,55 @@ class BondBook:
             t = self.thresholds[key] = beam_strengths(self.cohesion, beam)
         return t
 
+    def _retained_after_break(self, p, fn):
+        """Elastic energy a bond keeps as a frictional contact once broken: the normal part in
+        compression (fn > 0) and the shear part up to the friction limit fn x friction."""
+        if fn <= 0.0:
+            return 0.0
+        fs = min(p.shearForce.norm(), fn * self.friction)
+        return 0.5 * (fn * fn / p.kn + fs * fs / p.ks)
+
+    def _released_at_break(self, bond, contact_now):
+        """Energy released by a bond YADE broke since the last call (see the class).
+
+        A bond already within NEAR_THRESHOLD of one of YADE's criteria at the last call is taken to
+        have broken at that threshold (tension: -Fn = Fr0; shear: |Fs| = Fs0 + Fn tan phi), its other
+        modes as at that call; any other with its energy at that call (a lower bound). YADE itself
+        books part of a shear break as shearDissip: it caps the shear force at Fc = max(0, Fn tan phi)
+        and adds (Fs - Fc) Fc / ks; that share is taken off, so that E_friction and E_released do not
+        count it twice.
+        """
+        total, en, es, eb, et, fn, kn, ks, fr0, fs0, tan_phi = bond
+        fs = math.sqrt(2.0 * es * ks)
+        energy = total
+        if self.criterion == "yade" and fr0 < 1e299:
+            max_fs = max(fs0 + fn * tan_phi, 1e-300)
+            shear, tension = fs / max_fs, max(-fn, 0.0) / fr0
+            if max(shear, tension) >= self.NEAR_THRESHOLD:
+                if shear >= tension:
+                    fs = max(fs, max_fs)
+                    energy = max(total, en + 0.5 * fs * fs / ks + eb + et)
+                else:
+                    energy = max(total, 0.5 * fr0 * fr0 / kn + es + eb + et)
+        share = 0.0
+        if contact_now > 0.0 and fn > 0.0 and ks > 0.0:  # still pressed together: broken in shear
+            capped = min(fs, fn * tan_phi)
+            share = (fs - capped) * capped / ks
+        return max(0.0, energy - contact_now - share)
+
     def update(self):
         """Check every bond once; return intact-bond count and elastic energies (J).
 
         Bond energies are 0.5 F^2/k per mode over intact bonds; `E_contacts` is the elastic
-        energy (normal + shear) of frictional particle contacts. YADE's own normElastEnergy() etc.
+        energy (normal + shear) of frictional particle contacts; `E_released` the energy released by
+        broken bonds so far (see the class). YADE's own normElastEnergy() etc.
         are not used: in 2023.02a they static-cast every contact to CohFrictPhys, so wall contacts
         (FrictPhys) yield garbage bending and twisting energies.
         """
         intact = 0
         e_normal = e_shear = e_bending = e_twisting = e_contacts = 0.0
         eq17 = self.criterion == "eq17"
+        last, now, former = self.last_energy, {}, {}
         for i in O.interactions:
             p = i.phys
             if type(p) is not CohFrictPhys:
@@ -273,24 +330,42 @@ class BondBook:
             if p.cohesionBroken:
                 if p.tangensOfFrictionAngle != self.friction:
                     p.tangensOfFrictionAngle = self.friction
-                e_contacts += 0.5 * (p.normalForce.squaredNorm() / p.kn + p.shearForce.squaredNorm() / p.ks)
+                e = 0.5 * (p.normalForce.squaredNorm() / p.kn + p.shearForce.squaredNorm() / p.ks)
+                e_contacts += e
+                key = (i.id1, i.id2)
+                if key in last:  # a bond broken since the last call, now a contact
+                    former[key] = (e, p.normalForce.dot(i.geom.normal))
                 continue
+            en = 0.5 * p.normalForce.squaredNorm() / p.kn
+            es = 0.5 * p.shearForce.squaredNorm() / p.ks
+            eb = 0.5 * p.moment_bending.squaredNorm() / p.kr
+            et = 0.5 * p.moment_twist.squaredNorm() / p.ktw
             if eq17:
                 fn = p.normalForce.dot(i.geom.normal)  # > 0 in compression
                 damage = eq17_damage(-fn, p.shearForce.norm(), p.moment_twist.norm(), p.moment_bending.norm(),
                                      self._thresholds(i), self.tan_angle, fn)
                 if damage >= 1.0:
+                    kept = self._retained_after_break(p, fn)
+                    self.released += max(0.0, en + es + eb + et - kept)  # exact: at the break
+                    e_contacts += kept
+                    last.pop((i.id1, i.id2), None)
                     break_bond(p, self.friction)
                     continue
             intact += 1
-            e_normal += 0.5 * p.normalForce.squaredNorm() / p.kn
-            e_shear += 0.5 * p.shearForce.squaredNorm() / p.ks
-            e_bending += 0.5 * p.moment_bending.squaredNorm() / p.kr
-            e_twisting += 0.5 * p.moment_twist.squaredNorm() / p.ktw
+            e_normal += en
+            e_shear += es
+            e_bending += eb
+            e_twisting += et
+            now[(i.id1, i.id2)] = (en + es + eb + et, en, es, eb, et, p.normalForce.dot(i.geom.normal), p.kn, p.ks,
+                                   p.normalAdhesion, p.shearAdhesion, p.tangensOfFrictionAngle)
+        for key, bond in last.items():  # broken by YADE (or erased) since the last call
+            if key not in now:
+                self.released += self._released_at_break(bond, former.get(key, (0.0, 0.0))[0])
+        self.last_energy = now
         if self.initial is None:
             self.initial = intact
         return {"bonds_intact": intact, "E_normal": e_normal, "E_shear": e_shear, "E_bending": e_bending,
-                "E_twisting": e_twisting, "E_contacts": e_contacts}
+                "E_twisting": e_twisting, "E_contacts": e_contacts, "E_released": self.released}
 
     def check_eq17(self):
         """Engine hook: apply Eq. 17 between records (the energies it returns are not needed)."""
@@ -299,16 +374,6 @@ class BondBook:
 
 # ---------------------------------------------------------------------------------------------
 # Time step
-
-
-def eq21_bound(density, E, rmin, rmax):
-    """The study's stability bound, Eq. 21: dt <= sqrt((4/3 pi rho Rmin^3) / (E Rmax))."""
-    return math.sqrt((4.0 / 3.0 * math.pi * density * rmin ** 3) / (E * rmax))
-
-
-def pwave_bound(density, E, rmin):
-    """YADE's PWaveTimeStep for one material: Rmin sqrt(rho / E)."""
-    return rmin * math.sqrt(density / E)
 
 
 def choose_time_step(density, E, rmin, rmax, fraction, allow_above_bound=False):
@@ -442,6 +507,82 @@ def kinetic_energies():
 
 
 # ---------------------------------------------------------------------------------------------
+# Energy balance: external work = kinetic + elastic (bonds, contacts, walls) + dissipated + released.
+# YADE tracks the kinetic energy, local damping (nonviscDamp) and frictional sliding (shearDissip);
+# the work of moving walls, the elastic energy of wall contacts and the energy released by broken
+# bonds are computed here (WallWork, wall_contact_energy, BondBook).
+
+ENERGY_TERMS = ("Ek_linear", "Ek_rotational", "E_normal", "E_shear", "E_bending", "E_twisting", "E_contacts",
+                "E_walls", "E_damping", "E_friction", "E_released", "E_gravity")
+# E_gravity is YADE's gravWork: minus the work gravity has done (0 without gravity).
+
+
+def gravity_energy():
+    """YADE's gravWork (J): minus the work of gravity so far, so that it sums with the other terms."""
+    try:
+        return O.energy["gravWork"]
+    except Exception:
+        return 0.0
+
+
+class WallWork:
+    """Work done on the sample by kinematic walls: W -= f_wall . dx_wall, trapezoidal between calls.
+
+    `O.forces.f(wall)` is the force of the particles on the wall, so the wall's work on them is
+    -f . dx. Call `update()` often (every record; the watchdog's quick checks call it too): the
+    trapezoid's error falls with the interval.
+    """
+
+    def __init__(self, walls):
+        self.walls = list(walls)
+        self.W = 0.0
+        self.f = {w: Vector3(O.forces.f(w)) for w in self.walls}
+        self.x = {w: Vector3(O.bodies[w].state.pos) for w in self.walls}
+        self.step = O.iter
+
+    def update(self):
+        if O.iter != self.step:
+            for w in self.walls:
+                f, x = Vector3(O.forces.f(w)), Vector3(O.bodies[w].state.pos)
+                self.W -= 0.5 * (f + self.f[w]).dot(x - self.x[w])
+                self.f[w], self.x[w] = f, x
+            self.step = O.iter
+        return self.W
+
+
+def wall_contact_energy(walls):
+    """Elastic energy (J) of the particle-wall contacts (FrictPhys): 0.5 (Fn^2/kn + Fs^2/ks)."""
+    energy = 0.0
+    for w in walls:
+        for i in O.interactions.withBody(w):
+            if i.isReal:
+                p = i.phys
+                energy += 0.5 * p.normalForce.squaredNorm() / p.kn
+                if p.ks > 0:
+                    energy += 0.5 * p.shearForce.squaredNorm() / p.ks
+    return energy
+
+
+def energy_balance(record, terms=ENERGY_TERMS, work="W_external"):
+    """Relative energy imbalance of a record: (W - sum of terms) / scale at each row.
+
+    scale = the run's largest |W| or sum of terms. Returns the attributes stored with the record:
+    the imbalance at the last row, the largest |imbalance| over the run and the scale (J).
+    analysis/energy_balance.py computes the same from a record file.
+    """
+    if not record.rows:
+        return {"energy_imbalance": float("nan"), "energy_imbalance_max": float("nan"), "energy_scale": 0.0}
+    W = record.column(work)
+    stored = sum(record.column(t) for t in terms)
+    scale = float(max(np.max(np.abs(W)), np.max(np.abs(stored))))
+    if not math.isfinite(scale) or scale <= 0:
+        return {"energy_imbalance": float("nan"), "energy_imbalance_max": float("nan"), "energy_scale": scale}
+    imbalance = (W - stored) / scale
+    return {"energy_imbalance": float(imbalance[-1]), "energy_imbalance_max": float(np.max(np.abs(imbalance))),
+            "energy_scale": scale}
+
+
+# ---------------------------------------------------------------------------------------------
 # Stop criteria and the run loop
 
 
@@ -449,31 +590,80 @@ class Watchdog:
     """Stops a run that has gone numerically unstable.
 
     Above the stability bound YADE does not produce NaN with breakable bonds: bonds act as fuses and
-    fail before any load reaches them while particles fly off. Checked at every record:
+    fail before any load reaches them while particles fly off. Checked at every record (`check`):
     NaN in the record; kinetic energy above `energy_factor` x the external work done so far (plus a
     floor so the first records do not trip it); particle speed above `speed_factor` x loading speed.
+
+    Records can be too sparse to stop a blow-up within 1 % of the planned steps (a compression record
+    comes every ~140 steps; a blow-up above the bound breaks bonds within tens of steps). With `every`
+    > 0 and `work` (a callable returning the external work so far, e.g. WallWork.update), `run_until`
+    also calls `quick()` every `every` steps: NaN or kinetic energy above the same limit, from YADE's
+    energy tracker (microseconds per call). A stable run can never trip it: its kinetic energy is at
+    most the work done on it. `detected_step` is the step at which a check tripped (None: never).
+
+    With breakable bonds of low cohesion a blow-up may stay small in kinetic energy: the bonds break
+    as fuses and the energy goes into broken bonds and contacts. With `terms` (record columns, e.g.
+    ENERGY_TERMS) the record check also compares everything stored, dissipated and released with the
+    work: more than `energy_factor` x |W| + floor is energy from nothing.
     """
 
-    def __init__(self, loading_speed, energy_factor=10.0, speed_factor=1000.0, energy_floor=0.0):
+    def __init__(self, loading_speed, energy_factor=10.0, speed_factor=1000.0, energy_floor=0.0, work=None,
+                 every=0, terms=None):
         self.loading_speed = loading_speed
         self.energy_factor = energy_factor
         self.speed_factor = speed_factor
         self.energy_floor = energy_floor
+        self.work = work
+        self.every = int(every) if work is not None else 0
+        self.terms = tuple(terms or ())
+        self.detected_step = None
+
+    def _energy(self, kinetic, work):
+        if not (math.isfinite(kinetic) and math.isfinite(work)):
+            return "unstable: NaN in the kinetic energy or the external work"
+        if kinetic > self.energy_factor * abs(work) + self.energy_floor:
+            return (f"unstable: kinetic energy {kinetic:.3e} J above {self.energy_factor} x "
+                    f"the external work {work:.3e} J")  # work: all energy supplied (walls, gravity)
+        return None
+
+    def _tripped(self, reason):
+        if reason and self.detected_step is None:
+            self.detected_step = O.iter
+        return reason
+
+    def quick(self):
+        """Cheap check between records; returns a reason or None."""
+        try:
+            kinetic = O.energy["kinTrans"] + O.energy["kinRot"]
+        except Exception:  # the tracker has no kinetic entry before the first step
+            return None
+        # energy supplied: the walls' work and, where gravity acts, its work (-gravWork)
+        return self._tripped(self._energy(kinetic, abs(self.work()) + max(0.0, -gravity_energy())))
 
     def check(self, state):
         """`state` is a record row with Ek_linear, Ek_rotational and W_external; returns a reason or None."""
         if any(isinstance(v, float) and not math.isfinite(v) for v in state.values()):
-            return "unstable: NaN in the record"
-        kinetic = state["Ek_linear"] + state["Ek_rotational"]
-        work = state["W_external"]
-        if kinetic > self.energy_factor * abs(work) + self.energy_floor:
-            return (f"unstable: kinetic energy {kinetic:.3e} J above {self.energy_factor} x "
-                    f"the external work {work:.3e} J")
+            return self._tripped("unstable: NaN in the record")
+        supplied = abs(state["W_external"]) + max(0.0, -state.get("E_gravity", 0.0))
+        reason = self._energy(state["Ek_linear"] + state["Ek_rotational"], supplied)
+        if reason:
+            return self._tripped(reason)
+        if self.terms:
+            total = sum(max(0.0, state[t]) for t in self.terms if t in state and t != "E_gravity")
+            if total > self.energy_factor * supplied + self.energy_floor:
+                return self._tripped(f"unstable: energy from nothing: kinetic + elastic + dissipated + released "
+                                     f"{total:.3e} J above {self.energy_factor} x the external work "
+                                     f"{state['W_external']:.3e} J")
         vmax = max((b.state.vel.norm() for b in O.bodies if b.dynamic), default=0.0)
         if vmax > self.speed_factor * self.loading_speed:
-            return (f"unstable: particle speed {vmax:.3e} m/s above {self.speed_factor} x "
-                    f"the loading speed {self.loading_speed:.3e} m/s")
+            return self._tripped(f"unstable: particle speed {vmax:.3e} m/s above {self.speed_factor} x "
+                                 f"the loading speed {self.loading_speed:.3e} m/s")
         return None
+
+    def provenance(self, planned_steps, start_step=0):
+        """Record attributes: planned steps, check interval, steps to detection (-1: not unstable)."""
+        return {"steps_planned": int(planned_steps), "watchdog_every": self.every, "start_step": int(start_step),
+                "steps_to_detection": -1 if self.detected_step is None else int(self.detected_step - start_step)}
 
 
 class PeakDrop:
@@ -511,26 +701,45 @@ def install_signal_handlers():
     signal.signal(signal.SIGINT, handler)
 
 
-def run_until(record_every, sample, stops, max_steps, progress_every=10, checkpoint=None):
+def advance(_dem_steps):
+    """Run `_dem_steps` time steps: O.step() in a loop, not O.run(n, True), which waits about 40 ms per
+    call (measured), more than the steps themselves in small scenes.
+
+    Every O.step() of a scene goes through here, and the local names start with `_dem_`: while a
+    PyRunner is active, YADE 2023.02a copies the local variables of the Python frame that calls
+    O.step() into __main__, i.e. into the scene script's globals (a local `n` of the run loop once
+    overwrote the stretching script's particle count; tests/test_run_loop.py shows it).
+    """
+    for _dem_step in range(_dem_steps):
+        O.step()
+
+
+def run_until(record_every, sample, stops, max_steps, progress_every=10, checkpoint=None, watch=None):
     """Advance in chunks of `record_every` steps, calling `sample()` after each chunk.
 
     `sample()` records one row and returns a dict for the stop checks; `stops` is a list of callables
     taking that dict and returning a reason string or None. Returns (stop_reason, steps).
     `checkpoint` (a Checkpoint, already restored): saved at the end of a chunk, after the stop checks,
     whenever its interval has passed or a signal asked for it (see install_signal_handlers).
+    `watch` (a Watchdog with `every` > 0): its `quick()` runs every `every` steps inside a chunk; when it
+    trips, the chunk ends there, one last row is recorded and its reason is returned.
     """
     n = 0
     reason = None
+    every = watch.every if watch is not None else 0
     if checkpoint is not None and checkpoint.enabled:
         _signals["defer"] = True
     while reason is None:
-        # O.step() in a loop, not O.run(n, True): the latter waits about 40 ms per call (measured),
-        # more than the steps themselves in small scenes.
-        for _ in range(min(record_every, max(1, max_steps - O.iter))):  # never past max_steps
-            O.step()
+        todo = min(record_every, max(1, max_steps - O.iter))  # never past max_steps
+        while todo > 0 and reason is None:
+            chunk = min(todo, every - O.iter % every) if every else todo
+            advance(chunk)
+            todo -= chunk
+            if every and O.iter % every == 0:
+                reason = watch.quick()
         state = sample()
         n += 1
-        for stop in stops:
+        for stop in ([] if reason else stops):
             reason = stop(state)
             if reason:
                 break
@@ -692,15 +901,6 @@ class VelocityRamp:
 # Non-rotational bonds: the study's NRotBondPrms (Section 3.3.2), used by the stretching scene.
 # ESyS-Particle's rules (Model/BondedInteraction.cpp, Model/FrictionInteraction.cpp) imposed on
 # CohFrictPhys with the moment law switched off (CohFrictMat momentRotationLaw=False).
-
-
-def nrot_bond_stiffness(normal_k, r1, r2):
-    """Spring constant of an NRotBondPrms bond with scaling=True, as ESyS-Particle computes it.
-
-    ESyS: effR = (R1+R2)/2, effL = R1+R2, effA = effR^2 (no pi), k = normalK effA/effL, so
-    k = normalK (R1+R2)/4: normalK is a modulus (force per length^2; Pa in SI).
-    """
-    return normal_k * (r1 + r2) / 4.0
 
 
 def nrot_friction_stiffness(modulus, r1, r2):

@@ -209,30 +209,6 @@ class SplitStop:
         return None
 
 
-def run_stepwise(record_every, sample, stops, max_steps, progress_every=50):
-    """`dem.run_until` with O.step() instead of O.run(n, True).
-
-    O.run(n, True) waits for YADE's worker thread by polling: about 40 ms of wall time per call here
-    (0.2 ms CPU), which at a record every few steps cost more wall time than the steps themselves.
-    """
-    count, reason = 0, None
-    while reason is None:
-        for _ in range(record_every):
-            O.step()
-        state = sample()
-        count += 1
-        for stop in stops:
-            reason = stop(state)
-            if reason:
-                break
-        if reason is None and O.iter >= max_steps:
-            reason = f"step cap {max_steps}"
-        if count % progress_every == 0 or reason:
-            dem.log("step {} t={:.3e}s {}".format(
-                O.iter, O.time, " ".join(f"{k}={v:.4g}" for k, v in state.items() if isinstance(v, float))))
-    return reason, O.iter
-
-
 watchdog = dem.Watchdog(speed, energy_floor=0.5 * normal_k * area * ly * 1e-12)
 split = SplitStop(p["tail_fraction"], p["zero_stress_fraction"], p["zero_stress_strain"])
 stops = [watchdog.check, split.check,
@@ -257,7 +233,7 @@ dem.log(f"stretching: {n} particles, {len(pairs)} bonds, clamps {len(bottom)}+{l
         + f", v={speed:.3e} m/s each clamp, record every {record_every} steps, "
         f"rotations={rotations}")
 run_start, cpu_start = time.time(), time.process_time()
-reason, steps = run_stepwise(record_every, sample, stops, p["max_steps"], progress_every=50)
+reason, steps = dem.run_until(record_every, sample, stops, p["max_steps"], progress_every=50)
 run_seconds, cpu_seconds = time.time() - run_start, time.process_time() - cpu_start
 status = "unstable" if reason.startswith("unstable") else "ok"
 record.write(args.out, dem.provenance(p, timestep, {

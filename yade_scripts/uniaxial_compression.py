@@ -7,7 +7,15 @@ transits of the sample, with v/c = min(velocity_over_c, velocity_per_strength x 
 peak strain grows with cohesion/E, so brittle sets are loaded more slowly to stay quasi-static
 (tens of wave transits to the peak). No gravity (a laboratory test). The run stops at
 failure (stress below `stop_drop_fraction` of its peak, after the peak), at `strain_cap`, or when the
-watchdog sees a numerical blow-up.
+watchdog sees a numerical blow-up (checked at every record and, cheaply, every 0.01 % of `max_steps`).
+
+Energy balance per record: W_external (platen work) against Ek_linear + Ek_rotational + the intact
+bonds' E_normal, E_shear, E_bending, E_twisting + E_contacts (particle contacts) + E_walls (platen
+contacts) + E_damping + E_friction + E_released (broken bonds, dem.BondBook) + E_gravity (YADE's
+gravWork, 0 without gravity); the relative imbalance
+goes into the record's attributes (energy_imbalance, energy_imbalance_max; docs/stability.md).
+The stability sweep (rules/stability.smk) sets `network_bound: false`: dt is then dt_fraction x
+min(Eq. 21, P-wave) as chosen before YADE starts, and the bonded network's bound is only recorded.
 """
 import math
 import os
@@ -40,9 +48,15 @@ bottom = O.bodies.append(utils.wall((0, 0, z_low), axis=2, sense=1, material=wal
 top = O.bodies.append(utils.wall((0, 0, z_high), axis=2, sense=-1, material=walls))
 O.engines = dem.cohesive_engines(p["bond_detection_factor"], p["damping"],
                                  extra_bound=[Bo1_Wall_Aabb()], extra_geom=[Ig2_Wall_Sphere_ScGeom()])
+if p.get("gravity", 0.0):  # left out (a laboratory test); only analysis/leave_out_savings.py switches it on
+    O.engines[-1].gravity = (0, 0, -float(p["gravity"]))
 O.trackEnergy = True
 bonds_initial = dem.bond_packing(E, nu, p["cohesion_Pa"], p["tan_angle"], p["criterion"])
-timestep = dem.apply_network_bound(timestep)
+if p.get("network_bound", True):
+    timestep = dem.apply_network_bound(timestep)
+else:  # stability sweep: keep dt = dt_fraction x min(Eq. 21, P-wave); record the network's bound
+    timestep["dt_bound_network"] = dem.network_time_step()
+    timestep["dt_limited_by"] = "eq21" if timestep["dt_bound_eq21"] <= timestep["dt_bound_pwave"] else "pwave"
 book = dem.BondBook(E, nu, p["cohesion_Pa"], p["tan_angle"], p["friction"], p["criterion"])
 if p["criterion"] == "eq17":
     dem.add_python_engine("bond_book", book, "check_eq17", p["eq17_every"])
@@ -79,16 +93,12 @@ def mean_z(ids):
 gauge0 = mean_z(upper_gauge) - mean_z(lower_gauge)
 record = dem.Record(["step", "time", "strain_axial", "strain_axial_gauge", "strain_diametral", "stress_axial",
                      "bonds_intact", "E_normal", "E_shear", "E_bending", "E_twisting", "E_contacts", "Ek_linear",
-                     "Ek_rotational", "W_external", "E_damping", "E_friction"])
-work = {"W": 0.0, "f": {bottom: O.forces.f(bottom), top: O.forces.f(top)},
-        "x": {bottom: O.bodies[bottom].state.pos, top: O.bodies[top].state.pos}}
+                     "Ek_rotational", "W_external", "E_damping", "E_friction", "E_walls", "E_released",
+                     "E_gravity"])
+work = dem.WallWork([bottom, top])  # work of the platens on the sample (updated by the watchdog too)
 
 
 def sample():
-    for w in (bottom, top):  # work of the platens on the sample, trapezoidal between samples
-        f, x = O.forces.f(w), O.bodies[w].state.pos
-        work["W"] -= 0.5 * (f + work["f"][w]).dot(x - work["x"][w])
-        work["f"][w], work["x"][w] = f, x
     gap = O.bodies[top].state.pos[2] - O.bodies[bottom].state.pos[2]
     row = {
         "step": O.iter, "time": O.time,
@@ -96,7 +106,9 @@ def sample():
         "strain_axial_gauge": 1.0 - (mean_z(upper_gauge) - mean_z(lower_gauge)) / gauge0,
         "strain_diametral": sum(radial(i) / r0 for i, r0 in mantle_rho0.items()) / len(mantle_rho0) - 1.0,
         "stress_axial": 0.5 * (O.forces.f(top)[2] - O.forces.f(bottom)[2]) / area,
-        "W_external": work["W"],
+        "W_external": work.update(),
+        "E_walls": dem.wall_contact_energy((bottom, top)),
+        "E_gravity": dem.gravity_energy(),  # 0 unless param gravity (analysis/leave_out_savings.py)
         "E_damping": O.energy["nonviscDamp"] if "nonviscDamp" in O.energy.keys() else 0.0,
         "E_friction": O.energy["shearDissip"] if "shearDissip" in O.energy.keys() else 0.0,
     }
@@ -107,7 +119,11 @@ def sample():
 
 
 strength = dem.PeakDrop(p["stop_drop_fraction"])
-watchdog = dem.Watchdog(speed, energy_floor=0.5 * E * area * height * 1e-12)
+# Energy floor: the elastic energy of the sample at a strain of 1e-9 (far below any load's in the first
+# steps; a floor at 1e-6 missed fused blow-ups of low-cohesion samples, whose kinetic energy stays small).
+# Quick checks every 1e-4 of the planned steps (at most one per record): a blow-up grows ~10x per step.
+watchdog = dem.Watchdog(speed, energy_floor=0.5 * E * area * height * 1e-18, work=work.update,
+                        every=max(1, min(record_every, p["max_steps"] // 10000)), terms=dem.ENERGY_TERMS)
 ramp_strain = 2 * speed * p["ramp_transits"] * transit / height
 stops = [
     watchdog.check,
@@ -119,9 +135,10 @@ dem.log(f"uniaxial compression: {len(radii)} particles, {bonds_initial} bonds, "
 # Checkpoint and resume (config yade.checkpoint_minutes, off by default): the YADE scene and the Python state.
 checkpoint = dem.Checkpoint(args.out, args.checkpoint_minutes, p, inputs=[args.packing], started=wall_start,
                             objects={"record": record, "book": book, "work": work, "strength": strength, "ramp": ramp})
+first_step = O.iter  # after bonding (one step): the run's step 0 for the watchdog's steps to detection
 checkpoint.restore()
 loop_start, steps_start = time.time(), O.iter
-reason, steps = dem.run_until(record_every, sample, stops, p["max_steps"], checkpoint=checkpoint)
+reason, steps = dem.run_until(record_every, sample, stops, p["max_steps"], checkpoint=checkpoint, watch=watchdog)
 loop_seconds, loop_steps = time.time() - loop_start, O.iter - steps_start  # this attempt's stepping loop
 status = "unstable" if reason.startswith("unstable") else "ok"
 peak_index = max(range(len(record.rows)), key=lambda k: record.rows[k][record.columns.index("stress_axial")])
@@ -147,7 +164,14 @@ record.write(args.out, dem.provenance(p, timestep, {
     "wave_transit_time": transit,
     "wave_transits_to_peak": peak_time / transit,
     "ramp_time": p["ramp_transits"] * transit,
+    **watchdog.provenance(p["max_steps"], first_step),
+    **dem.energy_balance(record),
+    "energy_released_method": "state at the last BondBook.update (every record) before YADE broke the bond "
+                              "(at its threshold if within 90 % of it), minus the pair's contact energy after and "
+                              "YADE's shearDissip share; exact at the break for eq17 (dem.BondBook)",
     **checkpoint.provenance(),
 }))
 checkpoint.discard()
-dem.log(f"done: {reason}; {steps} steps; record {args.out}")
+balance = dem.energy_balance(record)
+dem.log(f"done: {reason}; {steps} steps; energy imbalance {balance['energy_imbalance']:.3e} "
+        f"(max {balance['energy_imbalance_max']:.3e}); record {args.out}")

@@ -1,0 +1,71 @@
+# Audits of issue #6: the study's own settings against its stability bound (free: part of `all`), and
+# what leaving out what a scene does not need saves (`snakemake leave_out_savings`: short YADE runs).
+import json as _audit_json
+
+from analysis.study_settings_audit import readings_from_config as _audit_readings
+
+
+def audit_outputs():
+    return [f"{RESULTS}/tables/study_settings_audit.{ext}" for ext in ("csv", "md")]
+
+
+rule study_settings_audit:
+    # Every scene and parameter set of the study: dt as printed (Tables 1, 8, 9, 13) against Eq. 21 in SI.
+    input:
+        study=study_reference_files("study_settings.yaml", "table2_uniaxial_micro_macro_940.csv",
+                                    "table4_uniaxial_micro_macro_2260.csv",
+                                    "table7_uniaxial_kinetic_energy_shares.csv", "table10_stretching_k_to_young.csv"),
+        code=["analysis/study_settings_audit.py", "yade_scripts/bounds.py"],  # the bounds the runs use
+    output:
+        table=f"{RESULTS}/tables/study_settings_audit.csv",
+        md=f"{RESULTS}/tables/study_settings_audit.md",
+    params:
+        python=PYTHON,
+        reference=lambda wildcards, input: os.path.dirname(input.study[0]),
+        tables=lambda wildcards, output: os.path.dirname(output.table),
+        readings=_audit_json.dumps(_audit_readings(config), sort_keys=True),  # a changed unit reading reruns it
+    log:
+        f"{RESULTS}/logs/study_settings_audit.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/study_settings_audit.tsv"
+    resources:
+        **resources_for("tables"),
+    shell:
+        "{params.python} -m analysis.study_settings_audit --reference {params.reference}"
+        " --tables {params.tables} --readings {params.readings:q} > {log} 2>&1"
+
+
+rule leave_out_savings:
+    # Wall time with and without each left-out item (short capped runs, min of 2), and the steps saved by
+    # stopping at failure (from the records present under results_dir/runs, else the committed tables).
+    input:
+        compression=packing_file(config["uniaxial_compression"]["packing"]),
+        brazilian=packing_file(config["brazilian"]["packings"][0]),
+        stretching=packing_file(config["stretching"]["packing"]),
+        ice=packing_file(config["calving"]["ice_packing"]),
+        water=calving_water_settled(),
+        code=["analysis/leave_out_savings.py", "yade_scripts/uniaxial_compression.py", "yade_scripts/brazilian.py",
+              "yade_scripts/stretching.py", "yade_scripts/calving.py", "yade_scripts/dem.py"],
+    output:
+        table=f"{RESULTS}/tables/leave_out_savings.csv",
+        md=f"{RESULTS}/tables/leave_out_savings.md",
+        steps=f"{RESULTS}/tables/leave_out_steps.csv",
+        steps_md=f"{RESULTS}/tables/leave_out_steps.md",
+    params:
+        python=PYTHON,
+        tables=lambda wildcards, output: os.path.dirname(output.table),
+        runs=f"{RESULTS}/runs",
+        brazilian_run=config["brazilian"]["packings"][0],
+        config=_audit_json.dumps(config, sort_keys=True),  # the merged config (--configfile, --config)
+    log:
+        f"{RESULTS}/logs/leave_out_savings.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/leave_out_savings.tsv"
+    threads: 1
+    resources:
+        **resources_for("tables"),
+    shell:
+        "{params.python} -m analysis.leave_out_savings --config-json {params.config:q} --tables {params.tables}"
+        " --runs {params.runs} --compression-packing {input.compression} --brazilian-packing {input.brazilian}"
+        " --brazilian-run-id {params.brazilian_run} --stretching-packing {input.stretching}"
+        " --calving-ice {input.ice} --calving-water {input.water} --steps 3000 --repeat 3 > {log} 2>&1"

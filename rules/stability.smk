@@ -1,0 +1,59 @@
+# Numerical-stability sweep (issue 6, docs/stability.md): short runs of the compression scene, one per
+# (case, dt factor) of config `stability`, dt = factor x min(Eq. 21, YADE P-wave estimate) of the case's
+# material and the packing's radius range; then results/tables/stability.csv (+ .md).
+#   snakemake --profile profiles/default stability
+
+# Parameters and input functions: rules/common.smk (section 'Stability sweep').
+
+
+rule stability_run:
+    # One short compression run of the sweep; a blow-up is stopped by the watchdog and recorded 'unstable'.
+    input:
+        packing=packing_file(STABILITY["packing"]) if STABILITY_RUNS else [],
+        scene="yade_scripts/uniaxial_compression.py",
+        shared="yade_scripts/dem.py",
+    output:
+        record=f"{RESULTS}/runs/stability/{{run}}.h5",
+    params:
+        run=stability_run_params,
+        yade=YADE,
+    log:
+        f"{RESULTS}/logs/stability/{{run}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/stability/{{run}}.tsv"
+    wildcard_constraints:
+        run=STABILITY_RUN_PATTERN,
+    threads: 1
+    resources:
+        **resources_for("stability_run"),
+    shell:
+        "{params.yade} -n -j{threads} -x {input.scene} --packing {input.packing}"
+        " --params {params.run:q} --out {output.record} > {log} 2>&1"
+
+
+rule stability_table:
+    # case, dt, bounds, ratios, energy imbalance, steps to detection against 1 % of the planned steps, verdict.
+    input:
+        records=stability_records(),
+        code=["analysis/stability_tables.py", "analysis/energy_balance.py"],
+    output:
+        table=f"{RESULTS}/tables/stability.csv",
+        table_md=f"{RESULTS}/tables/stability.md",
+    params:
+        python=PYTHON,
+        tolerance=STABILITY.get("imbalance_tolerance", 0.01),
+    log:
+        f"{RESULTS}/logs/stability_table.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/stability_table.tsv"
+    resources:
+        **resources_for("tables"),
+    shell:
+        "{params.python} -m analysis.stability_tables --records {input.records} --tolerance {params.tolerance}"
+        " --csv {output.table} --md {output.table_md} > {log} 2>&1"
+
+
+rule stability:
+    # The sweep alone: `snakemake --profile profiles/default stability`.
+    input:
+        stability_outputs(),
