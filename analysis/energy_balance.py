@@ -8,8 +8,8 @@ contacts, wall/plate contacts) + dissipated (YADE's local damping `nonviscDamp`,
 where a compression run switches gravity on). YADE tracks the kinetic and the dissipated terms; the wall
 work, the wall-contact energy and the released energy are computed in the scene (yade_scripts/dem.py:
 WallWork, wall_contact_energy, BondBook). The relative imbalance at a row is
-(W - sum of terms) / scale, scale = the run's largest |W| or sum of terms (the same formula as
-dem.energy_balance, which stores it with the record). Negative: energy from nothing (a blow-up).
+(W - sum of terms) / scale, scale = the run's largest |W| or sum of terms (yade_scripts/energy_imbalance.py,
+which dem.energy_balance uses to store it with the record). Negative: energy from nothing (a blow-up).
 
 Which terms a scene records:
 - uniaxial_compression (and the stability sweep, which runs it): every term.
@@ -26,6 +26,7 @@ import numpy as np
 import pandas as pd
 
 from analysis.records import read_record
+from yade_scripts.energy_imbalance import relative_imbalance  # the formula the records store
 
 TERMS = {
     "uniaxial_compression": ["Ek_linear", "Ek_rotational", "E_normal", "E_shear", "E_bending", "E_twisting",
@@ -37,18 +38,10 @@ TERMS = {
 
 def balance(series, terms, work="W_external"):
     """Imbalance of a series (DataFrame or dict of arrays): dict with final, max |.|, scale and the series."""
-    W = np.asarray(series[work], dtype=float)
-    stored = sum(np.asarray(series[t], dtype=float) for t in terms)
-    if len(W) == 0:
-        return {"energy_imbalance": np.nan, "energy_imbalance_max": np.nan, "energy_scale": 0.0,
-                "imbalance": np.array([])}
-    scale = float(max(np.max(np.abs(W)), np.max(np.abs(stored))))
-    if not np.isfinite(scale) or scale <= 0:
-        return {"energy_imbalance": np.nan, "energy_imbalance_max": np.nan, "energy_scale": scale,
-                "imbalance": np.full(len(W), np.nan)}
-    imbalance = (W - stored) / scale
-    return {"energy_imbalance": float(imbalance[-1]), "energy_imbalance_max": float(np.max(np.abs(imbalance))),
-            "energy_scale": scale, "imbalance": imbalance}
+    stored = sum((np.asarray(series[t], dtype=float) for t in terms), np.zeros(len(series[work])))
+    result, imbalance = relative_imbalance(series[work], stored)
+    result["imbalance"] = imbalance
+    return result
 
 
 def record_balance(record):

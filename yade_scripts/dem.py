@@ -23,6 +23,7 @@ import yade.config
 
 # plain Python, shared with analysis/ (dem.py is imported from yade_scripts/, which is on sys.path)
 from bounds import eq21_bound, nrot_bond_stiffness, pwave_bound  # noqa: E402,F401
+from energy_imbalance import relative_imbalance  # noqa: E402
 
 # ---------------------------------------------------------------------------------------------
 # Command line: every scene script is `yade -n -jN -x <scene>.py --params P.json --out R.h5 ...`
@@ -571,15 +572,8 @@ def energy_balance(record, terms=ENERGY_TERMS, work="W_external"):
     analysis/energy_balance.py computes the same from a record file.
     """
     if not record.rows:
-        return {"energy_imbalance": float("nan"), "energy_imbalance_max": float("nan"), "energy_scale": 0.0}
-    W = record.column(work)
-    stored = sum(record.column(t) for t in terms)
-    scale = float(max(np.max(np.abs(W)), np.max(np.abs(stored))))
-    if not math.isfinite(scale) or scale <= 0:
-        return {"energy_imbalance": float("nan"), "energy_imbalance_max": float("nan"), "energy_scale": scale}
-    imbalance = (W - stored) / scale
-    return {"energy_imbalance": float(imbalance[-1]), "energy_imbalance_max": float(np.max(np.abs(imbalance))),
-            "energy_scale": scale}
+        return relative_imbalance([], [])[0]
+    return relative_imbalance(record.column(work), sum(record.column(t) for t in terms))[0]
 
 
 # ---------------------------------------------------------------------------------------------
