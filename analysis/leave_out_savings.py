@@ -274,6 +274,14 @@ def study_settings(reference):
         return yaml.safe_load(f)
 
 
+def steps_row(scene, run, status, stop_reason, steps, dt, steps_to_study_end, study_end, study_steps, wall_s,
+              s_per_step, source, **extra):
+    """One row of leave_out_steps.csv: a run's steps against the steps to the study's loading end."""
+    return {"scene": scene, "run": run, "status": status, "stop_reason": stop_reason, "steps": int(steps), "dt_s": dt,
+            "steps_to_study_end": int(steps_to_study_end), "study_end": study_end, "study_steps": int(study_steps),
+            "wall_s": wall_s, "s_per_step": s_per_step, "source": source, **extra}
+
+
 def compression_steps(records, study):
     rows = []
     study_steps = int(study["uniaxial_compression"]["time_steps"])
@@ -282,13 +290,11 @@ def compression_steps(records, study):
         a = r.attrs
         cap = a["params"]["strain_cap"]
         t_cap = ramped_time(0.5 * cap * a["sample_height"], a["platen_speed"], a["ramp_time"])
-        rows.append({"scene": "uniaxial_compression", "run": a["params"]["set_id"], "status": a["status"],
-                     "stop_reason": a["stop_reason"], "steps": int(a["steps"]), "dt_s": a["dt"],
-                     "steps_to_study_end": int(math.ceil(t_cap / a["dt"])),
-                     "study_end": f"strain cap {cap:g} (the study's platen travel)",
-                     "study_steps": study_steps, "wall_s": a["wall_seconds"],
-                     "s_per_step": a.get("loop_seconds", a["wall_seconds"]) / max(1, a.get("loop_steps", a["steps"])),
-                     "source": os.path.relpath(path, ROOT)})
+        rows.append(steps_row("uniaxial_compression", a["params"]["set_id"], a["status"], a["stop_reason"], a["steps"],
+                              a["dt"], math.ceil(t_cap / a["dt"]), f"strain cap {cap:g} (the study's platen travel)",
+                              study_steps, a["wall_seconds"],
+                              a.get("loop_seconds", a["wall_seconds"]) / max(1, a.get("loop_steps", a["steps"])),
+                              os.path.relpath(path, ROOT)))
     return rows
 
 
@@ -296,6 +302,7 @@ def brazilian_steps(records, committed, config, study):
     bz = study["brazilian_test"]
     study_travel = float(bz["loading"]["stop_displacement_m"])
     study_d = 10e-3  # the study's disc diameter (study_settings: diameter 10 mm); ours is scaled the same
+    end = f"plate travel {study_travel / study_d:g} D (the study's 0.2 mm of 10 mm)"
     rows = []
     if records:
         for path in records:
@@ -303,13 +310,10 @@ def brazilian_steps(records, committed, config, study):
             travel = study_travel / study_d * a["disc_diameter"]
             t_end = ramped_time(travel, a["plate_speed"], a["ramp_time"])
             t_cap = ramped_time(a["params"]["displacement_cap"] * a["disc_diameter"], a["plate_speed"], a["ramp_time"])
-            rows.append({"scene": "brazilian", "run": a["params"]["run_id"], "status": a["status"],
-                         "stop_reason": a["stop_reason"], "steps": int(a["steps"]), "dt_s": a["dt"],
-                         "steps_to_study_end": int(math.ceil(t_end / a["dt"])),
-                         "study_end": f"plate travel {study_travel / study_d:g} D (the study's 0.2 mm of 10 mm)",
-                         "steps_to_our_cap": int(math.ceil(t_cap / a["dt"])),
-                         "study_steps": int(bz["time_steps"]), "wall_s": a["wall_seconds"],
-                         "s_per_step": a["wall_seconds"] / a["steps"], "source": os.path.relpath(path, ROOT)})
+            rows.append(steps_row("brazilian", a["params"]["run_id"], a["status"], a["stop_reason"], a["steps"], a["dt"],
+                                  math.ceil(t_end / a["dt"]), end, bz["time_steps"], a["wall_seconds"],
+                                  a["wall_seconds"] / a["steps"], os.path.relpath(path, ROOT),
+                                  steps_to_our_cap=int(math.ceil(t_cap / a["dt"]))))
     elif os.path.exists(committed):
         table = pd.read_csv(committed)
         scene = config["brazilian"]
@@ -319,31 +323,28 @@ def brazilian_steps(records, committed, config, study):
             ramp = scene["ramp_transits"] * d / (speed / scene["velocity_over_c"])
             t_end = ramped_time(study_travel / study_d * d, speed, ramp)
             t_cap = ramped_time(scene["displacement_cap"] * d, speed, ramp)
-            rows.append({"scene": "brazilian", "run": t.run_id, "status": t.status, "stop_reason": t.stop_reason,
-                         "steps": int(t.steps), "dt_s": t.dt_s, "steps_to_study_end": int(math.ceil(t_end / t.dt_s)),
-                         "study_end": f"plate travel {study_travel / study_d:g} D (the study's 0.2 mm of 10 mm)",
-                         "steps_to_our_cap": int(math.ceil(t_cap / t.dt_s)), "study_steps": int(bz["time_steps"]),
-                         "wall_s": t.wall_seconds, "s_per_step": t.wall_seconds / t.steps,
-                         "source": os.path.relpath(committed, ROOT) + " (committed table; speed and ramp from the config)"})
+            rows.append(steps_row("brazilian", t.run_id, t.status, t.stop_reason, t.steps, t.dt_s,
+                                  math.ceil(t_end / t.dt_s), end, bz["time_steps"], t.wall_seconds,
+                                  t.wall_seconds / t.steps,
+                                  os.path.relpath(committed, ROOT) + " (committed table; speed and ramp from the config)",
+                                  steps_to_our_cap=int(math.ceil(t_cap / t.dt_s))))
     return rows
 
 
 def stretching_steps(records, committed, config, study):
     st = study["uniaxial_stretching"]
     t_study = float(st["time_steps"]) * float(st["time_step_s"])
+    end = f"{t_study:g} s of pulling (the study's {int(st['time_steps'])} x {st['time_step_s']:g} s)"
     rows = []
     if records:
         for path in records:
             a = read_record(path).attrs
             p = a["params"]
             t_cap = ramped_time(0.5 * p["strain_cap"] * a["length"], p["velocity"], p["ramp_time_s"])
-            rows.append({"scene": "stretching", "run": os.path.basename(path)[:-3], "status": a["status"],
-                         "stop_reason": a["stop_reason"], "steps": int(a["steps"]), "dt_s": a["dt"],
-                         "steps_to_study_end": int(math.ceil(t_study / a["dt"])),
-                         "study_end": f"{t_study:g} s of pulling (the study's {int(st['time_steps'])} x {st['time_step_s']:g} s)",
-                         "steps_to_our_cap": int(math.ceil(t_cap / a["dt"])), "study_steps": int(st["time_steps"]),
-                         "wall_s": a["wall_seconds"], "s_per_step": a["run_seconds"] / a["steps"],
-                         "source": os.path.relpath(path, ROOT)})
+            rows.append(steps_row("stretching", os.path.basename(path)[:-3], a["status"], a["stop_reason"], a["steps"],
+                                  a["dt"], math.ceil(t_study / a["dt"]), end, st["time_steps"], a["wall_seconds"],
+                                  a["run_seconds"] / a["steps"], os.path.relpath(path, ROOT),
+                                  steps_to_our_cap=int(math.ceil(t_cap / a["dt"]))))
     elif os.path.exists(committed):
         table = pd.read_csv(committed)
         scene = config["stretching"]
@@ -351,13 +352,11 @@ def stretching_steps(records, committed, config, study):
         for _, t in table.iterrows():
             v = t.velocity_mm_s * 1e-3
             t_cap = ramped_time(0.5 * scene["strain_cap"] * ly, v, scene["ramp_time_s"])
-            rows.append({"scene": "stretching", "run": f"{t.model}_v{t.velocity_mm_s:g}", "status": t.status,
-                         "stop_reason": t.stop_reason, "steps": int(t.steps), "dt_s": t.dt_s,
-                         "steps_to_study_end": int(math.ceil(t_study / t.dt_s)),
-                         "study_end": f"{t_study:g} s of pulling (the study's {int(st['time_steps'])} x {st['time_step_s']:g} s)",
-                         "steps_to_our_cap": int(math.ceil(t_cap / t.dt_s)), "study_steps": int(st["time_steps"]),
-                         "wall_s": t.cpu_s, "s_per_step": t.cpu_s / t.steps,
-                         "source": os.path.relpath(committed, ROOT) + " (committed table; wall = CPU s of the run)"})
+            rows.append(steps_row("stretching", f"{t.model}_v{t.velocity_mm_s:g}", t.status, t.stop_reason, t.steps,
+                                  t.dt_s, math.ceil(t_study / t.dt_s), end, st["time_steps"], t.cpu_s,
+                                  t.cpu_s / t.steps,
+                                  os.path.relpath(committed, ROOT) + " (committed table; wall = CPU s of the run)",
+                                  steps_to_our_cap=int(math.ceil(t_cap / t.dt_s))))
     return rows
 
 
@@ -366,19 +365,16 @@ def calving_steps(records, committed, config, study):
     cv = study["glacier_calving"]
     t_study = float(cv["time_steps"]) * float(cv["time_step_s"]) / time_factor(config["calving"]["gravity"])
     after = config["calving"]["after_impact_s"]
+    end = f"{t_study:.3g} s after release (the study's {int(cv['time_steps'])} x {cv['time_step_s']:g} study-s)"
     rows = []
     if records:
         for path in records:
             a = read_record(path).attrs
             post = int(a["steps"]) - int(a["preload_steps"])
-            rows.append({"scene": "calving", "run": os.path.basename(path)[:-3], "status": a["status"],
-                         "stop_reason": a["stop_reason"], "steps": int(a["steps"]), "dt_s": a["dt"],
-                         "steps_to_study_end": int(a["preload_steps"]) + int(math.ceil(t_study / a["dt"])),
-                         "study_end": f"{t_study:.3g} s after release (the study's {int(cv['time_steps'])} x "
-                                      f"{cv['time_step_s']:g} study-s)",
-                         "study_steps": int(cv["time_steps"]), "wall_s": a["wall_seconds"],
-                         "s_per_step": a["wall_seconds"] / a["steps"], "source": os.path.relpath(path, ROOT),
-                         "post_release_steps": post})
+            rows.append(steps_row("calving", os.path.basename(path)[:-3], a["status"], a["stop_reason"], a["steps"],
+                                  a["dt"], int(a["preload_steps"]) + math.ceil(t_study / a["dt"]), end, cv["time_steps"],
+                                  a["wall_seconds"], a["wall_seconds"] / a["steps"], os.path.relpath(path, ROOT),
+                                  post_release_steps=post))
     elif os.path.exists(committed):
         # No records here: dt and the preload steps from a straight line through (t_end, steps) of the
         # scenarios (same dt and preload assumed for all; t_end = t_impact + after_impact_s).
@@ -387,15 +383,11 @@ def calving_steps(records, committed, config, study):
         slope, intercept = np.polyfit(t_end, table.steps, 1)
         dt = 1.0 / slope
         for _, t in table.iterrows():
-            rows.append({"scene": "calving", "run": f"h{t.height_m:g}_V{t.volume_m3:g}", "status": t.status,
-                         "stop_reason": f"end: {after:g} s after impact", "steps": int(t.steps), "dt_s": dt,
-                         "steps_to_study_end": int(intercept + math.ceil(t_study / dt)),
-                         "study_end": f"{t_study:.3g} s after release (the study's {int(cv['time_steps'])} x "
-                                      f"{cv['time_step_s']:g} study-s)",
-                         "study_steps": int(cv["time_steps"]), "wall_s": t.wall_seconds,
-                         "s_per_step": t.wall_seconds / t.steps,
-                         "source": os.path.relpath(committed, ROOT) + f" (committed table; dt {dt:.3g} s and "
-                                   f"{intercept:.0f} preload steps fitted over the scenarios)"})
+            rows.append(steps_row("calving", f"h{t.height_m:g}_V{t.volume_m3:g}", t.status, f"end: {after:g} s after impact",
+                                  t.steps, dt, intercept + math.ceil(t_study / dt), end, cv["time_steps"], t.wall_seconds,
+                                  t.wall_seconds / t.steps,
+                                  os.path.relpath(committed, ROOT) + f" (committed table; dt {dt:.3g} s and "
+                                  f"{intercept:.0f} preload steps fitted over the scenarios)"))
     return rows
 
 
