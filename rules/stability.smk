@@ -6,7 +6,7 @@
 # Parameters and input functions: rules/common.smk (section 'Stability sweep').
 
 
-rule stability_run:
+use rule uniaxial_compression_run as stability_run with:
     # One short compression run of the sweep; a blow-up is stopped by the watchdog and recorded 'unstable'.
     input:
         packing=packing_file(STABILITY["packing"]) if STABILITY_RUNS else [],
@@ -23,12 +23,8 @@ rule stability_run:
         f"{RESULTS}/benchmarks/stability/{{run}}.tsv"
     wildcard_constraints:
         run=STABILITY_RUN_PATTERN,
-    threads: 1
     resources:
         **resources_for("stability_run"),
-    shell:
-        "{params.yade} -n -j{threads} -x {input.scene} --packing {input.packing}"
-        " --params {params.run:q} --out {output.record} > {log} 2>&1"
 
 
 rule stability_table:
