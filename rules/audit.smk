@@ -1,12 +1,6 @@
 # Audits of issue #6: the study's own settings against its stability bound (free: part of `all`), and
 # what leaving out what a scene does not need saves (`snakemake leave_out_savings`: short YADE runs).
-import json as _audit_json
-
-from analysis.study_settings_audit import readings_from_config as _audit_readings
-
-
-def audit_outputs():
-    return [f"{RESULTS}/tables/study_settings_audit.{ext}" for ext in ("csv", "md")]
+# Outputs and parameters: rules/common.smk (section 'Audits').
 
 
 rule study_settings_audit:
@@ -23,7 +17,7 @@ rule study_settings_audit:
         python=PYTHON,
         reference=lambda wildcards, input: os.path.dirname(input.study[0]),
         tables=lambda wildcards, output: os.path.dirname(output.table),
-        readings=_audit_json.dumps(_audit_readings(config), sort_keys=True),  # a changed unit reading reruns it
+        readings=json.dumps(audit_readings(config), sort_keys=True),  # a changed unit reading reruns it
     log:
         f"{RESULTS}/logs/study_settings_audit.log",
     benchmark:
@@ -56,7 +50,7 @@ rule leave_out_savings:
         tables=lambda wildcards, output: os.path.dirname(output.table),
         runs=f"{RESULTS}/runs",
         brazilian_run=config["brazilian"]["packings"][0],
-        config=_audit_json.dumps(config, sort_keys=True),  # the merged config (--configfile, --config)
+        config=json.dumps(config, sort_keys=True),  # the merged config (--configfile, --config)
     log:
         f"{RESULTS}/logs/leave_out_savings.log",
     benchmark:

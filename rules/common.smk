@@ -2,6 +2,7 @@
 import json
 import math
 import os
+import shutil
 import sys
 
 import pandas as pd
@@ -12,7 +13,9 @@ from analysis.config_check import validate_config, load_parameter_sets  # noqa: 
 validate_config(config, os.path.join(workflow.basedir, "config", "schema.yaml"), workflow.basedir)
 
 RESULTS = config["results_dir"]
-YADE = config["yade"]["executable"]
+# The executable as an absolute path where it is installed (provenance; a bare "yade" would also read as a
+# prefix of the yade_scripts/ inputs to `snakemake --lint`).
+YADE = shutil.which(config["yade"]["executable"]) or config["yade"]["executable"]
 # Checkpoint interval for the YADE scripts (dem.parse_args reads it); an environment variable rather than
 # a param, so that changing it never makes Snakemake rerun a finished run (docs/cluster.md).
 os.environ.update(DEM_CHECKPOINT_MINUTES=str(config["yade"].get("checkpoint_minutes", 0)))
@@ -423,6 +426,16 @@ def ladder_outputs():
     return ([f"{RESULTS}/tables/error_vs_runtime.csv", f"{RESULTS}/tables/error_vs_runtime.md",
              f"{RESULTS}/tables/error_vs_runtime_cheapest.csv", f"{RESULTS}/tables/error_vs_runtime_cheapest.md"]
             + [f"{RESULTS}/figures/error_vs_runtime_{scene}.png" for scene in LADDER_SCENES])
+
+
+# ------------------------------------------------------------------------------------------------
+# Audits (rules/audit.smk): the study's own time steps against its bound; leave-out savings.
+
+from analysis.study_settings_audit import readings_from_config as audit_readings  # noqa: E402
+
+
+def audit_outputs():
+    return [f"{RESULTS}/tables/study_settings_audit.{ext}" for ext in ("csv", "md")]
 
 
 def study_outputs():
