@@ -19,18 +19,27 @@ def test_ramped_time():
     assert los.ramped_time(0.25 * 2.0 / 2.0, 2.0, 1.0) == pytest.approx(0.5)
 
 
-def _capped_compression_records():
+def _capped_compression_records(smoke_results, tmp_path):
+    """Finished default runs that reached the strain cap; without any, one made here on the smoke cylinder."""
     paths = sorted(glob.glob(os.path.join(ROOT, "results", "runs", "uniaxial_compression", "*.h5")))
-    return [p for p in paths if read_record(p).attrs.get("stop_reason", "").startswith("strain cap")]
+    capped = [p for p in paths if read_record(p).attrs.get("stop_reason", "").startswith("strain cap")]
+    if capped:
+        return capped
+    params = dict(los.compression_params(default_config(), 200000), cohesion_Pa=1e13, strain_cap=2e-3)
+    out = tmp_path / "capped.h5"  # unbreakable bonds: the run ends at the strain cap
+    proc = run_yade(os.path.join(ROOT, "yade_scripts", "uniaxial_compression.py"), "--packing",
+                    smoke_results / "packings" / "cylinder_0.01x0.04_r0.001-0.002_s7.h5",
+                    "--params", json.dumps(params), "--out", out)
+    assert proc.returncode == 0, proc.stdout[-2000:]
+    assert read_record(str(out)).attrs["stop_reason"].startswith("strain cap")
+    return [str(out)]
 
 
-def test_steps_to_the_strain_cap_match_the_runs_that_reached_it():
-    records = _capped_compression_records()
-    if not records:
-        pytest.skip("no finished compression run that reached the strain cap under results/runs")
+def test_steps_to_the_strain_cap_match_the_runs_that_reached_it(smoke_results, tmp_path):
+    records = _capped_compression_records(smoke_results, tmp_path)
     study = los.study_settings(os.path.join(ROOT, "reference"))
-    for row in los.compression_steps(records, study):
-        chunk = read_record(os.path.join(ROOT, row["source"])).attrs["record_every"]
+    for path, row in zip(records, los.compression_steps(records, study)):
+        chunk = read_record(path).attrs["record_every"]
         # the run stops at the first record past the cap: at most one record interval later
         assert 0 <= row["steps"] - row["steps_to_study_end"] <= chunk + 1
 
