@@ -85,30 +85,18 @@ def find_breaks(displacement):
     track["intact"] = now
 
 
-def plate_energy():
-    """Elastic energy of the sphere-plate contacts (FrictPhys; frictionless, so normal only)."""
-    energy = 0.0
-    for w in (bottom, top):
-        for i in O.interactions.withBody(w):
-            if i.isReal:
-                energy += 0.5 * i.phys.normalForce.squaredNorm() / i.phys.kn
-    return energy
-
-
-work = {"W": 0.0, "f": O.forces.f(top), "x": O.bodies[top].state.pos}
+work = dem.WallWork([top])  # the lower plate does not move: no work
 
 
 def sample():
-    f, x = O.forces.f(top), O.bodies[top].state.pos  # the lower plate does not move: no work
-    work["W"] -= 0.5 * (f + work["f"]).dot(x - work["x"])
-    work["f"], work["x"] = f, x
+    f, x = O.forces.f(top), O.bodies[top].state.pos
     displacement = y_high - x[1]
     energies = book.update()
     if energies["bonds_intact"] < len(track["intact"]):
         find_breaks(displacement)
     kinetic = dem.kinetic_energies()
     e_bond = energies["E_normal"] + energies["E_shear"] + energies["E_bending"] + energies["E_twisting"]
-    e_plate = plate_energy()
+    e_plate = dem.wall_contact_energy((bottom, top))
     row = {
         "step": O.iter, "time": O.time,
         "displacement": displacement,
@@ -117,7 +105,7 @@ def sample():
         "bonds_broken": bonds_initial - energies["bonds_intact"],
         "Ek_linear": kinetic["Ek_linear"], "Ek_rotational": kinetic["Ek_rotational"],
         "E_bond": e_bond, "E_contact": energies["E_contacts"], "E_plate": e_plate,
-        "W_external": work["W"],
+        "W_external": work.update(),
         # energy balance (analysis/energy_balance.py): W = kinetic + E_bond + E_contact + E_plate + these
         "E_damping": O.energy["nonviscDamp"] if "nonviscDamp" in O.energy.keys() else 0.0,
         "E_friction": O.energy["shearDissip"] if "shearDissip" in O.energy.keys() else 0.0,
