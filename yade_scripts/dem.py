@@ -187,6 +187,17 @@ def is_bond(i):
     return isinstance(i.phys, CohFrictPhys) and not i.phys.cohesionBroken
 
 
+def create_bonds():
+    """One step at a vanishing time step: YADE creates a cohesive interaction for every pair within the
+    detection range without moving anything; the detection range then goes back to contact."""
+    dt_run = O.dt
+    O.dt = 1e-30
+    O.step()
+    O.dt = dt_run
+    O.engines[1].boundDispatcher.functors[0].aabbEnlargeFactor = 1.0
+    O.engines[2].geomDispatcher.functors[0].interactionDetectionFactor = 1.0
+
+
 def bond_packing(E, nu, cohesion, tan_angle, criterion):
     """Bond every pair within the detection range and impose the beam law exactly on each bond.
 
@@ -196,12 +207,7 @@ def bond_packing(E, nu, cohesion, tan_angle, criterion):
     penetration `unp` set to the present overlap so bonds across small gaps start stress-free.
     Returns the number of bonds.
     """
-    dt_run = O.dt
-    O.dt = 1e-30
-    O.step()
-    O.dt = dt_run
-    O.engines[1].boundDispatcher.functors[0].aabbEnlargeFactor = 1.0
-    O.engines[2].geomDispatcher.functors[0].interactionDetectionFactor = 1.0
+    create_bonds()
     count = 0
     for i in O.interactions:
         if not isinstance(i.phys, CohFrictPhys):
@@ -926,12 +932,7 @@ def nrot_bond_packing(normal_k, break_distance, rotations=False):
     d - (R1+R2) > breakDistance (R1+R2), i.e. YADE's tension threshold
     normalAdhesion = kn (d - d0) at that d = kn (breakDistance (R1+R2) + R1+R2-d0).
     """
-    dt_run = O.dt
-    O.dt = 1e-30
-    O.step()
-    O.dt = dt_run
-    O.engines[1].boundDispatcher.functors[0].aabbEnlargeFactor = 1.0
-    O.engines[2].geomDispatcher.functors[0].interactionDetectionFactor = 1.0
+    create_bonds()
     pairs = []
     for i in O.interactions:
         if not isinstance(i.phys, CohFrictPhys):
