@@ -19,7 +19,7 @@ import sys
 import numpy as np
 import pandas as pd
 
-from analysis.energy_balance import TERMS, balance, record_balance
+from analysis.energy_balance import TERMS, balance
 from analysis.records import read_record
 from analysis.tables import write_table
 
@@ -49,9 +49,8 @@ def row_of(path, tolerance):
     planned = int(a.get("steps_planned", p.get("max_steps", -1)))
     detection = int(a.get("steps_to_detection", -1))
     limit = 0.01 * planned
-    energy = record_balance(record)
-    series = balance(record.series, [t for t in TERMS["uniaxial_compression"] if t in record.series])["imbalance"]
-    lowest = float(np.min(series)) if len(series) else np.nan
+    energy = balance(record.series, [t for t in TERMS["uniaxial_compression"] if t in record.series])
+    lowest = float(np.min(energy["imbalance"])) if len(energy["imbalance"]) else np.nan
     bonds = record.series.get("bonds_intact")
     broken = int(a["bonds_initial"] - bonds.iloc[-1]) if bonds is not None and len(bonds) else -1
     return {
