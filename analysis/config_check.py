@@ -111,7 +111,7 @@ def validate_config(config, schema_path, basedir="."):
 # ------------------------------------------------------------------------------------------------
 # Time-step pre-flight (issue 6): the study's bound (Eq. 21) and YADE's P-wave estimate for each run's
 # stiffest material and smallest particle, before any job starts. The YADE scripts check again
-# (dem.choose_time_step) and may only lower dt further (the bonded network's bound).
+# (dem.time_step.choose_time_step) and may only lower dt further (the bonded network's bound).
 
 
 def time_step_bound(materials):

@@ -6,10 +6,10 @@ Balance per record row: W_external = kinetic (linear + rotational) + elastic (in
 contacts, wall/plate contacts) + dissipated (YADE's local damping `nonviscDamp`, frictional sliding
 `shearDissip`) + released by broken bonds (+ E_gravity, YADE's gravWork = minus the work of gravity,
 where a compression run switches gravity on). YADE tracks the kinetic and the dissipated terms; the wall
-work, the wall-contact energy and the released energy are computed in the scene (yade_scripts/dem.py:
+work, the wall-contact energy and the released energy are computed in the scene (yade_scripts/dem/:
 WallWork, wall_contact_energy, BondBook). The relative imbalance at a row is
 (W - sum of terms) / scale, scale = the run's largest |W| or sum of terms (yade_scripts/energy_imbalance.py,
-which dem.energy_balance uses to store it with the record). Negative: energy from nothing (a blow-up).
+which dem.energies.energy_balance uses to store it with the record). Negative: energy from nothing (a blow-up).
 
 Which terms a scene records:
 - uniaxial_compression (and the stability sweep, which runs it): every term.

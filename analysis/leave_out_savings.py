@@ -192,7 +192,7 @@ def absent_items():
                          "how": "not built (NewtonIntegrator gravity stays 0)"})
         if "Checkpoint(" not in src:
             rows.append({"scene": scene, "item": "checkpoints", "left_out_in_workflow": "yes",
-                         "how": "not available in this scene script (dem.Checkpoint not used)"})
+                         "how": "not available in this scene script (dem.checkpoint.Checkpoint not used)"})
     return rows
 
 

@@ -12,11 +12,11 @@ of the study's numbers, and which reading would make the printed dt stable. The 
 and -0.01; Table 4 rows with macro E far off their group) are flagged and compared with their neighbours.
 
 Bounds (no YADE needed; the formulas are yade_scripts/bounds.py, the ones the runs use):
-- Eq. 21: dt <= sqrt((4/3 pi rho Rmin^3) / (E Rmax))            (dem.eq21_bound)
-- P-wave: dt <= Rmin sqrt(rho / E)                               (dem.pwave_bound, YADE's PWaveTimeStep)
+- Eq. 21: dt <= sqrt((4/3 pi rho Rmin^3) / (E Rmax))            (dem.time_step.eq21_bound)
+- P-wave: dt <= Rmin sqrt(rho / E)                               (dem.time_step.pwave_bound, YADE's PWaveTimeStep)
 - stretching (NRotBondPrms, a spring, not a modulus in a beam): two particles of the smallest mass
   m_min = 4/3 pi rho Rmin^3 joined by the stiffest bond spring k_max = normalK (Rmax + Rmax)/4
-  (dem.nrot_bond_stiffness, ESyS scaling=True): omega^2 = 2 k/m, central differences stable for
+  (dem.nrot.nrot_bond_stiffness, ESyS scaling=True): omega^2 = 2 k/m, central differences stable for
   dt < 2/omega, so dt_crit = 2 sqrt(m_min / (2 k_max)). It is 2 x Eq. 21 with E = normalK (also listed).
 Writes study_settings_audit.csv and study_settings_audit.md (summary per scene, anomalies, the table).
 """

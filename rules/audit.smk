@@ -39,7 +39,7 @@ rule leave_out_savings:
         ice=packing_file(config["calving"]["ice_packing"]),
         water=calving_water_settled(),
         code=["analysis/leave_out_savings.py", "yade_scripts/uniaxial_compression.py", "yade_scripts/brazilian.py",
-              "yade_scripts/stretching.py", "yade_scripts/calving.py", "yade_scripts/dem.py"],
+              "yade_scripts/stretching.py", "yade_scripts/calving.py", *DEM_PACKAGE],
     output:
         table=f"{RESULTS}/tables/leave_out_savings.csv",
         md=f"{RESULTS}/tables/leave_out_savings.md",

@@ -3,7 +3,7 @@ rule brazilian_run:
     input:
         packing=brazilian_packing,
         scene="yade_scripts/brazilian.py",
-        shared="yade_scripts/dem.py",
+        shared=DEM_PACKAGE,
     output:
         record=f"{RESULTS}/runs/brazilian/{{run_id}}.h5",
     params:

@@ -3,7 +3,7 @@ rule calving_settle:
     input:
         packing=packing_file(config["calving"]["water_packing"]) if scene_enabled("calving") else [],
         scene="yade_scripts/calving_settle.py",
-        shared="yade_scripts/dem.py",
+        shared=DEM_PACKAGE,
     output:
         settled=calving_water_settled() if scene_enabled("calving") else [],
     params:
@@ -27,7 +27,7 @@ rule calving_run:
         ice=packing_file(config["calving"]["ice_packing"]) if scene_enabled("calving") else [],
         water=calving_water_settled() if scene_enabled("calving") else [],
         scene=["yade_scripts/calving.py", "yade_scripts/calving_receivers.py"],
-        shared="yade_scripts/dem.py",
+        shared=DEM_PACKAGE,
     output:
         record=f"{RESULTS}/runs/calving/{{scenario}}.h5",
     wildcard_constraints:

@@ -1,4 +1,5 @@
 # Config validation, parameter sets, packing specs and every input function of the workflow.
+import glob
 import json
 import math
 import os
@@ -20,6 +21,9 @@ YADE = shutil.which(config["yade"]["executable"]) or config["yade"]["executable"
 # a param, so that changing it never makes Snakemake rerun a finished run (docs/cluster.md).
 os.environ.update(DEM_CHECKPOINT_MINUTES=str(config["yade"].get("checkpoint_minutes", 0)))
 PYTHON = sys.executable  # the venv that runs Snakemake also runs the analysis
+# What every scene shares (yade_scripts/dem/, one module per concern): an input of every YADE rule, so a
+# changed module reruns the scenes that import it.
+DEM_PACKAGE = sorted(os.path.relpath(p, workflow.basedir) for p in glob.glob(os.path.join(workflow.basedir, "yade_scripts", "dem", "*.py")))
 
 
 def resources_for(rule_name):

@@ -6,7 +6,7 @@ use rule uniaxial_compression_run as ladder_uniaxial_compression with:
     input:
         packing=ladder_packing_file("uniaxial_compression"),
         scene="yade_scripts/uniaxial_compression.py",
-        shared="yade_scripts/dem.py",
+        shared=DEM_PACKAGE,
     output:
         record=f"{RESULTS}/runs/ladder/uniaxial_compression/{{rung}}.h5",
     params:
@@ -22,7 +22,7 @@ use rule brazilian_run as ladder_brazilian with:
     input:
         packing=ladder_packing_file("brazilian"),
         scene="yade_scripts/brazilian.py",
-        shared="yade_scripts/dem.py",
+        shared=DEM_PACKAGE,
     output:
         record=f"{RESULTS}/runs/ladder/brazilian/{{rung}}.h5",
     params:
@@ -40,7 +40,7 @@ use rule stretching_run as ladder_stretching with:
     input:
         packing=ladder_packing_file("stretching"),
         scene="yade_scripts/stretching.py",
-        shared="yade_scripts/dem.py",
+        shared=DEM_PACKAGE,
     output:
         record=f"{RESULTS}/runs/ladder/stretching/{{rung}}.h5",
     params:
@@ -58,7 +58,7 @@ use rule calving_settle as ladder_calving_settle with:
     input:
         packing=f"{RESULTS}/packings/{{water_id}}.h5",
         scene="yade_scripts/calving_settle.py",
-        shared="yade_scripts/dem.py",
+        shared=DEM_PACKAGE,
     output:
         settled=f"{RESULTS}/packings/ladder/calving_water_settled_{{water_id}}.h5",
     log:
@@ -72,7 +72,7 @@ use rule calving_run as ladder_calving with:
         ice=ladder_packing_file("calving", 0),
         water=ladder_water_settled,
         scene=["yade_scripts/calving.py", "yade_scripts/calving_receivers.py"],
-        shared="yade_scripts/dem.py",
+        shared=DEM_PACKAGE,
     output:
         record=f"{RESULTS}/runs/ladder/calving/{{rung}}.h5",
     params:

@@ -11,7 +11,7 @@ use rule uniaxial_compression_run as stability_run with:
     input:
         packing=packing_file(STABILITY["packing"]) if STABILITY_RUNS else [],
         scene="yade_scripts/uniaxial_compression.py",
-        shared="yade_scripts/dem.py",
+        shared=DEM_PACKAGE,
     output:
         record=f"{RESULTS}/runs/stability/{{run}}.h5",
     params:

@@ -3,7 +3,7 @@ rule stretching_run:
     input:
         packing=packing_file(config["stretching"]["packing"]) if scene_enabled("stretching") else [],
         scene="yade_scripts/stretching.py",
-        shared="yade_scripts/dem.py",
+        shared=DEM_PACKAGE,
     output:
         record=f"{RESULTS}/runs/stretching/{{model}}_v{{vlabel}}.h5",
     wildcard_constraints:

@@ -3,7 +3,7 @@ rule uniaxial_compression_run:
     input:
         packing=packing_file(config["uniaxial_compression"]["packing"]) if scene_enabled("uniaxial_compression") else [],
         scene="yade_scripts/uniaxial_compression.py",
-        shared="yade_scripts/dem.py",
+        shared=DEM_PACKAGE,
     output:
         record=f"{RESULTS}/runs/uniaxial_compression/{{set_id}}.h5",
     params:

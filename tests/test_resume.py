@@ -1,4 +1,4 @@
-"""Checkpoint and resume (dem.Checkpoint) on a real compression run, against an uninterrupted run.
+"""Checkpoint and resume (dem.checkpoint.Checkpoint) on a real compression run, against an uninterrupted run.
 
 The uninterrupted run is the smoke study's own record of the longest compression set (`smoke_results`,
 checkpointing off). The same run, with the same params and packing and a checkpoint every 0.3 s of

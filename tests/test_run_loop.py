@@ -1,4 +1,4 @@
-"""The shared run loop (dem.run_until, dem.advance) on the real YADE: stops, step cap, no leaked globals."""
+"""The shared run loop (dem.run_loop.run_until, dem.run_loop.advance) on the real YADE: stops, step cap, no leaked globals."""
 from conftest import run_yade_json
 
 

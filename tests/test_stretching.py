@@ -59,7 +59,7 @@ def test_nrot_bond_breaks_at_break_distance_times_r1_plus_r2(pull):
 
 
 def test_network_bound_keeps_the_springs_to_kinematic_particles(pull):
-    # dem.network_time_step drops the pair whose other member is fixed: no bound at all (inf)
+    # dem.time_step.network_time_step drops the pair whose other member is fixed: no bound at all (inf)
     assert pull["bound_dem"] is None
     m, k = pull["mass2"], pull["kn"]
     assert pull["bound_bond_only"] == pytest.approx(2.0 * math.sqrt(m / k), rel=1e-9)

@@ -24,13 +24,28 @@ import time
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
-import dem  # noqa: E402
+from dem.bond_book import BondBook  # noqa: E402
+from dem.bonding import bond_packing, is_bond  # noqa: E402
+from dem.checkpoint import Checkpoint  # noqa: E402
+from dem.cli import parse_args  # noqa: E402
+from dem.energies import WallWork, energy_balance, kinetic_energies, wall_contact_energy  # noqa: E402
+from dem.engines import add_python_engine, cohesive_engines  # noqa: E402
+from dem.loading import VelocityRamp  # noqa: E402
+from dem.log import log  # noqa: E402
+from dem.materials import cohesive_material, wall_material  # noqa: E402
+from dem.packing_input import load_packing  # noqa: E402
+from dem.provenance import provenance  # noqa: E402
+from dem.records import Record  # noqa: E402
+from dem.run_loop import install_signal_handlers, run_until  # noqa: E402
+from dem.stops import PeakDrop  # noqa: E402
+from dem.time_step import apply_network_bound, choose_time_step, describe_time_step  # noqa: E402
+from dem.watchdog import Watchdog  # noqa: E402
 
 
-args, p = dem.parse_args(extra=["packing"])
-dem.install_signal_handlers()
+args, p = parse_args(extra=["packing"])
+install_signal_handlers()
 wall_start = time.time()
-centres, radii, packing = dem.load_packing(args.packing)
+centres, radii, packing = load_packing(args.packing)
 if packing["shape"] != "cylinder":
     raise SystemExit(f"the Brazilian disc needs a cylinder packing, got {packing['shape']}")
 disc_radius, thickness = packing["dims"]          # nominal disc: the container the packing grew in
@@ -39,44 +54,44 @@ centre = np.array([0.0, 0.0, 0.5 * thickness])    # make_packing: axis z, base a
 # Plates just touching the outermost spheres along y (the loading axis).
 y_low, y_high = (centres[:, 1] - radii).min(), (centres[:, 1] + radii).max()
 E, nu, rho = p["young_Pa"], p["poisson"], p["density"]
-timestep = dem.choose_time_step(rho, E, radii.min(), radii.max(), p["dt_fraction"], p["allow_dt_above_bound"])
+timestep = choose_time_step(rho, E, radii.min(), radii.max(), p["dt_fraction"], p["allow_dt_above_bound"])
 O.dt = timestep["dt"]
 
 # --- scene: bonded disc between two frictionless plates ------------------------------------------
-bonded = O.materials.append(dem.cohesive_material(E, nu, rho, p["friction"]))
-plates = O.materials.append(dem.wall_material(p["plate_young_factor"] * E, label="plates"))
+bonded = O.materials.append(cohesive_material(E, nu, rho, p["friction"]))
+plates = O.materials.append(wall_material(p["plate_young_factor"] * E, label="plates"))
 for c, r in zip(centres, radii):
     O.bodies.append(utils.sphere(tuple(c), float(r), material=bonded))
 n_particles = len(radii)
 bottom = O.bodies.append(utils.wall((0, y_low, 0), axis=1, sense=1, material=plates))
 top = O.bodies.append(utils.wall((0, y_high, 0), axis=1, sense=-1, material=plates))
-O.engines = dem.cohesive_engines(p["bond_detection_factor"], p["damping"],
+O.engines = cohesive_engines(p["bond_detection_factor"], p["damping"],
                                  extra_bound=[Bo1_Wall_Aabb()], extra_geom=[Ig2_Wall_Sphere_ScGeom()])
 O.trackEnergy = True
-bonds_initial = dem.bond_packing(E, nu, p["cohesion_Pa"], p["tan_angle"], p["criterion"])
-timestep = dem.apply_network_bound(timestep)
-book = dem.BondBook(E, nu, p["cohesion_Pa"], p["tan_angle"], p["friction"], p["criterion"])
+bonds_initial = bond_packing(E, nu, p["cohesion_Pa"], p["tan_angle"], p["criterion"])
+timestep = apply_network_bound(timestep)
+book = BondBook(E, nu, p["cohesion_Pa"], p["tan_angle"], p["friction"], p["criterion"])
 if p["criterion"] == "eq17":
-    dem.add_python_engine("bond_book", book, "check_eq17", p["eq17_every"])
+    add_python_engine("bond_book", book, "check_eq17", p["eq17_every"])
 
 wave_speed = math.sqrt(E / rho)
 speed = p["velocity_over_c"] * wave_speed
 transit = diameter / wave_speed
 ramp_time = p["ramp_transits"] * transit
-ramp = dem.VelocityRamp([(top, (0, -speed, 0))], ramp_time)
-dem.add_python_engine("ramp", ramp, "apply", 10)
+ramp = VelocityRamp([(top, (0, -speed, 0))], ramp_time)
+add_python_engine("ramp", ramp, "apply", 10)
 ramp.apply()
 record_every = max(1, int(round(transit / O.dt / p["records_per_transit"])))
 
 # --- what is measured -----------------------------------------------------------------------------
 # Bonds intact at the last record; per break: step, displacement, bond midpoint relative to the centre.
-track = {"intact": {(i.id1, i.id2) for i in O.interactions if dem.is_bond(i)}, "breaks": [],
+track = {"intact": {(i.id1, i.id2) for i in O.interactions if is_bond(i)}, "breaks": [],
          "broken_per_particle": [0] * n_particles}
 
 
 def find_breaks(displacement):
     """Bonds intact at the last call and not now (broken, or their interaction deleted)."""
-    now = {(i.id1, i.id2) for i in O.interactions if dem.is_bond(i)}
+    now = {(i.id1, i.id2) for i in O.interactions if is_bond(i)}
     for a, b in sorted(track["intact"] - now):
         mid = 0.5 * (np.array(O.bodies[a].state.pos) + np.array(O.bodies[b].state.pos)) - centre
         track["breaks"].append([O.iter, displacement, mid[0], mid[1], mid[2]])
@@ -85,7 +100,7 @@ def find_breaks(displacement):
     track["intact"] = now
 
 
-work = dem.WallWork([top])  # the lower plate does not move: no work
+work = WallWork([top])  # the lower plate does not move: no work
 
 
 def sample():
@@ -94,9 +109,9 @@ def sample():
     energies = book.update()
     if energies["bonds_intact"] < len(track["intact"]):
         find_breaks(displacement)
-    kinetic = dem.kinetic_energies()
+    kinetic = kinetic_energies()
     e_bond = energies["E_normal"] + energies["E_shear"] + energies["E_bending"] + energies["E_twisting"]
-    e_plate = dem.wall_contact_energy((bottom, top))
+    e_plate = wall_contact_energy((bottom, top))
     row = {
         "step": O.iter, "time": O.time,
         "displacement": displacement,
@@ -117,12 +132,12 @@ def sample():
     return row
 
 
-record = dem.Record(["step", "time", "displacement", "load", "load_lower", "bonds_broken", "Ek_linear",
+record = Record(["step", "time", "displacement", "load", "load_lower", "bonds_broken", "Ek_linear",
                      "Ek_rotational", "E_bond", "E_contact", "E_plate", "W_external", "Gamma", "E_damping",
                      "E_friction", "E_released"])
 volume = math.pi * disc_radius ** 2 * thickness
-watchdog = dem.Watchdog(speed, energy_floor=0.5 * E * volume * 1e-12)
-strength = dem.PeakDrop(p["stop_drop_fraction"])
+watchdog = Watchdog(speed, energy_floor=0.5 * E * volume * 1e-12)
+strength = PeakDrop(p["stop_drop_fraction"])
 ramp_displacement = 0.5 * speed * ramp_time
 cap = p["displacement_cap"] * diameter
 stops = [
@@ -130,18 +145,18 @@ stops = [
     lambda s: strength.check(s["load"]) if s["displacement"] > ramp_displacement else None,
     lambda s: f"displacement cap {p['displacement_cap']} D" if s["displacement"] >= cap else None,
 ]
-dem.log(f"brazilian {p['run_id']}: {n_particles} particles, {bonds_initial} bonds, D={diameter:.4g} m, "
-        f"t={thickness:.4g} m, " + dem.describe_time_step(timestep)
+log(f"brazilian {p['run_id']}: {n_particles} particles, {bonds_initial} bonds, D={diameter:.4g} m, "
+        f"t={thickness:.4g} m, " + describe_time_step(timestep)
         + f", v={speed:.3e} m/s (v/c={p['velocity_over_c']}), record every {record_every} steps")
 # Checkpoint and resume (config yade.checkpoint_minutes, off by default): the YADE scene and the Python state.
-checkpoint = dem.Checkpoint(args.out, args.checkpoint_minutes, p, inputs=[args.packing], started=wall_start,
+checkpoint = Checkpoint(args.out, args.checkpoint_minutes, p, inputs=[args.packing], started=wall_start,
                             objects={"record": record, "book": book, "work": work, "strength": strength,
                                      "ramp": ramp, "track": track})
 checkpoint.restore()
-reason, steps = dem.run_until(record_every, sample, stops, p["max_steps"], checkpoint=checkpoint)
+reason, steps = run_until(record_every, sample, stops, p["max_steps"], checkpoint=checkpoint)
 status = "unstable" if reason.startswith("unstable") else "ok"
 final = np.array([np.array(O.bodies[k].state.pos) - centre for k in range(n_particles)])
-record.write(args.out, dem.provenance(p, timestep, {
+record.write(args.out, provenance(p, timestep, {
     "scene": "brazilian",
     "status": status,
     "stop_reason": reason,
@@ -162,7 +177,7 @@ record.write(args.out, dem.provenance(p, timestep, {
     "wave_transit_time": transit,
     "ramp_time": ramp_time,
     "record_every": record_every,
-    **dem.energy_balance(record, terms=("Ek_linear", "Ek_rotational", "E_bond", "E_contact", "E_plate", "E_damping",
+    **energy_balance(record, terms=("Ek_linear", "Ek_rotational", "E_bond", "E_contact", "E_plate", "E_damping",
                                         "E_friction", "E_released")),
     **checkpoint.provenance(),
 }), extra_datasets={
@@ -172,4 +187,4 @@ record.write(args.out, dem.provenance(p, timestep, {
     "broken_per_particle": np.array(track["broken_per_particle"], dtype=int),
 })
 checkpoint.discard()
-dem.log(f"done: {reason}; {steps} steps; {len(track['breaks'])} bonds broken; record {args.out}")
+log(f"done: {reason}; {steps} steps; {len(track['breaks'])} bonds broken; record {args.out}")

@@ -15,7 +15,7 @@ Planar model: one layer of spheres in the mid-plane z = 1 m of the 2 m deep mode
 x, y rotations blocked (the front/back walls of the study then never touch a particle and are left out).
 
 Sequence: water settled beforehand (calving_settle.py, cached); ice bonded with the beam law (Eq. 17-19
-imposed on CohFrictPhys, dem.bond_packing); preload: under gravity, with the overhang resting on a
+imposed on CohFrictPhys, bond_packing); preload: under gravity, with the overhang resting on a
 temporary continuation of the ledge and local damping `preload.damping`, until everything is at rest;
 release (time origin of the record): the support is removed and damping set to `damping` (0: the
 study's viscous damping 0.002 1/s is negligible), so the overhang breaks off under its own weight
@@ -33,11 +33,21 @@ import time
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
-import dem  # noqa: E402
+from dem.bond_book import BondBook  # noqa: E402
+from dem.bonding import bond_packing, is_bond  # noqa: E402
+from dem.cli import parse_args  # noqa: E402
+from dem.engines import cohesive_engines  # noqa: E402
+from dem.log import log  # noqa: E402
+from dem.materials import cohesive_material, wall_material  # noqa: E402
+from dem.packing_input import load_packing  # noqa: E402
+from dem.provenance import provenance  # noqa: E402
+from dem.records import Record  # noqa: E402
+from dem.run_loop import advance, install_signal_handlers, run_until  # noqa: E402
+from dem.time_step import apply_network_bound, choose_time_step, describe_time_step  # noqa: E402
 from calving_receivers import Receivers, nearest  # noqa: E402
 
-args, p = dem.parse_args(extra=["ice", "water"])
-dem.install_signal_handlers()
+args, p = parse_args(extra=["ice", "water"])
+install_signal_handlers()
 wall_start = time.time()
 geo = p["geometry"]
 ice_p, water_p = p["ice"], p["water"]
@@ -45,8 +55,8 @@ edge_x, right_x, left_x, bottom_y = geo["ledge_edge_x"], geo["right_wall_x"], ge
 gravity = p["gravity"]
 
 # --- particles ---------------------------------------------------------------------------------------
-ice_c, ice_r, ice_pack = dem.load_packing(args.ice)
-water_c, water_r, water_attrs = dem.load_packing(args.water)
+ice_c, ice_r, ice_pack = load_packing(args.ice)
+water_c, water_r, water_attrs = load_packing(args.water)
 if ice_pack.get("shape") != "slab":
     raise SystemExit("the ice packing must be a slab (planar) packing")
 lx, ly, lz = ice_pack["dims"]
@@ -60,11 +70,11 @@ keep = ice_c[:, 0] >= tip_x
 ice_c, ice_r = ice_c[keep], ice_r[keep]
 
 E_ice, nu = ice_p["young_Pa"], ice_p["poisson"]
-ice_mat = O.materials.append(dem.cohesive_material(E_ice, nu, ice_p["density"], ice_p["friction"], label="ice"))
+ice_mat = O.materials.append(cohesive_material(E_ice, nu, ice_p["density"], ice_p["friction"], label="ice"))
 water_mat = O.materials.append(FrictMat(young=water_p["young_Pa"], poisson=water_p["ks_over_kn"],
                                         density=water_p["density"], frictionAngle=math.atan(water_p["friction"]),
                                         label="water"))
-wall_mat = O.materials.append(dem.wall_material(p["wall_young_Pa"]))
+wall_mat = O.materials.append(wall_material(p["wall_young_Pa"]))
 
 
 def planar_sphere(c, r, mat):
@@ -99,24 +109,24 @@ support = O.bodies.append(quad((tip_x - 1.0, ledge_y, z0), (edge_x, ledge_y, z0)
                                (tip_x - 1.0, ledge_y, z1)))
 
 # --- engines, bonds, time step -----------------------------------------------------------------------
-O.engines = dem.cohesive_engines(p["bond_detection_factor"], p["damping"],
+O.engines = cohesive_engines(p["bond_detection_factor"], p["damping"],
                                  extra_bound=[Bo1_Wall_Aabb(), Bo1_Facet_Aabb()],
                                  extra_geom=[Ig2_Wall_Sphere_ScGeom(), Ig2_Facet_Sphere_ScGeom()])
 for e in O.engines:
     if isinstance(e, NewtonIntegrator):
         e.gravity = (0, -gravity, 0)
-ts_ice = dem.choose_time_step(ice_p["density"], E_ice, ice_r.min(), ice_r.max(), p["dt_fraction"],
+ts_ice = choose_time_step(ice_p["density"], E_ice, ice_r.min(), ice_r.max(), p["dt_fraction"],
                               p["allow_dt_above_bound"])
-ts_water = dem.choose_time_step(water_p["density"], water_p["young_Pa"], water_r.min(), water_r.max(),
+ts_water = choose_time_step(water_p["density"], water_p["young_Pa"], water_r.min(), water_r.max(),
                                 p["dt_fraction"], p["allow_dt_above_bound"])
 timestep = dict(ts_ice if ts_ice["dt"] <= ts_water["dt"] else ts_water)
 timestep["dt_material"] = "ice" if ts_ice["dt"] <= ts_water["dt"] else "water"
 timestep["dt_water"] = ts_water["dt"]
 timestep["dt_ice"] = ts_ice["dt"]
 O.dt = timestep["dt"]
-bonds_initial = dem.bond_packing(E_ice, nu, ice_p["cohesion_Pa"], ice_p["tan_angle"], "yade")
-timestep = dem.apply_network_bound(timestep, p["allow_dt_above_bound"])
-bond_list = [i for i in O.interactions if dem.is_bond(i)]
+bonds_initial = bond_packing(E_ice, nu, ice_p["cohesion_Pa"], ice_p["tan_angle"], "yade")
+timestep = apply_network_bound(timestep, p["allow_dt_above_bound"])
+bond_list = [i for i in O.interactions if is_bond(i)]
 # Rattlers of the packing (ice particles without a single bond) are not part of the glacier: removed.
 bonded_ids = {i.id1 for i in bond_list} | {i.id2 for i in bond_list}
 rattlers = [i for i in ice_ids if i not in bonded_ids]
@@ -153,7 +163,7 @@ newton = [e for e in O.engines if isinstance(e, NewtonIntegrator)][0]
 newton.damping = p["preload"]["damping"]
 ek_scale = sum(O.bodies[i].state.mass for i in ice_ids + water_ids) * gravity * ly
 while True:
-    dem.advance(sample_steps)
+    advance(sample_steps)
     ek = sum(0.5 * O.bodies[i].state.mass * O.bodies[i].state.vel.squaredNorm() for i in ice_ids + water_ids)
     if not math.isfinite(ek):
         raise SystemExit("unstable during preload")
@@ -165,7 +175,7 @@ while True:
         break
 preload_time, preload_steps = O.time, O.iter
 bonds_broken_preload = sum(1 for b in bonds if b.cohesionBroken)
-dem.log(f"preload: {preload_reason} after {preload_time:.3f} s ({preload_steps} steps), "
+log(f"preload: {preload_reason} after {preload_time:.3f} s ({preload_steps} steps), "
         f"{bonds_broken_preload} bonds broken")
 for b in support:
     O.bodies.erase(b)
@@ -228,7 +238,7 @@ events = {"impact_x": float("nan"), "impact_y": float("nan"), "t_crack": float("
 snapshots = {"snapshot_release": snapshot()}
 columns = (["step", "time", "bonds_intact", "bonds_broken", "block_x", "block_y", "block_vx", "block_vy",
             "block_ay", "touching_water", "vmax"] + receivers.columns())
-record = dem.Record(columns)
+record = Record(columns)
 previous_vy = [0.0]
 friction_after_break = ice_p["friction"]
 
@@ -243,7 +253,7 @@ def sample():
             intact += 1
         elif b.tangensOfFrictionAngle != friction_after_break:
             # YADE keeps the bond's tan(phi) of Eq. 18 on a broken bond; the contact left behind gets the
-            # study's dynamic friction (as dem.BondBook does), once per sample
+            # study's dynamic friction (as BondBook does), once per sample
             b.tangensOfFrictionAngle = friction_after_break
     row["bonds_intact"], row["bonds_broken"] = intact, bonds_initial - intact
     if math.isnan(events["t_crack"]) and bonds_initial - intact > bonds_broken_preload:
@@ -291,10 +301,10 @@ def stop_check(s):
     return None
 
 
-dem.log(f"calving h={p['height_m']} m overhang={p['overhang_m']} m: {len(ice_ids)} ice + {len(water_ids)} water "
-        f"particles, {bonds_initial} bonds, " + dem.describe_time_step(timestep)
+log(f"calving h={p['height_m']} m overhang={p['overhang_m']} m: {len(ice_ids)} ice + {len(water_ids)} water "
+        f"particles, {bonds_initial} bonds, " + describe_time_step(timestep)
         + f", receivers every {sample_steps} steps ({interval:.3e} s); release at {t_release:.3f} s")
-reason, steps = dem.run_until(sample_steps, sample, [stop_check], p["max_steps"], progress_every=100)
+reason, steps = run_until(sample_steps, sample, [stop_check], p["max_steps"], progress_every=100)
 snapshots["snapshot_end"] = snapshot()
 status = "unstable" if reason.startswith("unstable") else "ok"
 
@@ -315,7 +325,7 @@ falling_bonds = [b for b, (a, c) in zip(bonds, bond_pairs) if a in falling_set a
 falling_bonds_broken = sum(1 for b in falling_bonds if b.cohesionBroken)
 t_free = math.sqrt(2 * p["height_m"] / gravity)
 receiver_table = [{k: (list(v) if isinstance(v, tuple) else v) for k, v in d.items()} for d in defs]
-record.write(args.out, dem.provenance(p, timestep, {
+record.write(args.out, provenance(p, timestep, {
     "scene": "calving",
     "status": status,
     "stop_reason": reason,
@@ -365,7 +375,7 @@ record.write(args.out, dem.provenance(p, timestep, {
     "ice_packing": ice_pack,
     "planar": "z translation and x, y rotations blocked; spheres in the mid-plane z = lz/2",
 }), extra_datasets=snapshots)
-dem.log(f"done: {reason}; detach {events['t_detach']:.3f} s, impact {events['t_impact']:.3f} s "
+log(f"done: {reason}; detach {events['t_detach']:.3f} s, impact {events['t_impact']:.3f} s "
         f"(free fall {t_free:.3f} s); broken bonds {bonds_initial - sum(1 for b in bonds if not b.cohesionBroken)}"
         f"; fragments {len(fragment_sizes)} (largest {largest_fragment:.2f}); main body kept {main_kept:.3f}, "
         f"max drop {main_drop:.3f} m; {steps} steps; record {args.out}")

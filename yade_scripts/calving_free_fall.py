@@ -10,17 +10,19 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
-import dem  # noqa: E402
+from dem.engines import cohesive_engines  # noqa: E402
+from dem.materials import cohesive_material  # noqa: E402
+from dem.run_loop import advance  # noqa: E402
 from calving_receivers import Receivers  # noqa: E402
 
 rate = float(sys.argv[1]) if len(sys.argv) > 1 else 200.0
 dt = float(sys.argv[2]) if len(sys.argv) > 2 else 9.4e-5
 g = 9.81
-mat = O.materials.append(dem.cohesive_material(1e9, 0.25, 940.0, 0.4, label="ice"))
+mat = O.materials.append(cohesive_material(1e9, 0.25, 940.0, 0.4, label="ice"))
 b = utils.sphere((0, 100, 1), 0.3, material=mat)
 b.state.blockedDOFs = "zXY"
 body = O.bodies.append(b)
-O.engines = dem.cohesive_engines(1.0, 0.0)
+O.engines = cohesive_engines(1.0, 0.0)
 for e in O.engines:
     if isinstance(e, NewtonIntegrator):
         e.gravity = (0, -g, 0)
@@ -29,7 +31,7 @@ steps = max(1, int(round(1.0 / (rate * dt))))
 receivers = Receivers(["probe"], [body], steps * dt)
 rows = []
 for _ in range(50):
-    dem.advance(steps)
+    advance(steps)
     rows.append(receivers.sample())
 print("RESULT " + json.dumps({
     "g": g, "interval": steps * dt, "steps_per_sample": steps, "time": O.time,

@@ -20,7 +20,14 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
-import dem  # noqa: E402
+from dem.cli import parse_args  # noqa: E402
+from dem.log import log  # noqa: E402
+from dem.materials import wall_material  # noqa: E402
+from dem.packing_input import load_packing  # noqa: E402
+from dem.provenance import provenance  # noqa: E402
+from dem.records import Record  # noqa: E402
+from dem.run_loop import install_signal_handlers, run_until  # noqa: E402
+from dem.time_step import choose_time_step, describe_time_step  # noqa: E402
 
 
 def free_surface(centres, radii, x0, x1, width=1.0):
@@ -35,10 +42,10 @@ def free_surface(centres, radii, x0, x1, width=1.0):
 
 
 def main():
-    args, p = dem.parse_args(extra=["packing"])
-    dem.install_signal_handlers()
+    args, p = parse_args(extra=["packing"])
+    install_signal_handlers()
     wall_start = time.time()
-    centres, radii, packing = dem.load_packing(args.packing)
+    centres, radii, packing = load_packing(args.packing)
     if packing.get("shape") != "slab":
         raise SystemExit(f"calving water needs a slab packing, got {packing.get('shape')}")
     g = p["tank"]
@@ -46,7 +53,7 @@ def main():
     shift = np.array([g["left_wall_x"], g["tank_bottom_y"], 0.0])
     water = O.materials.append(FrictMat(young=p["young_Pa"], poisson=p["ks_over_kn"], density=p["density"],
                                         frictionAngle=math.atan(p["friction"]), label="water"))
-    walls = O.materials.append(dem.wall_material(p["wall_young_Pa"]))
+    walls = O.materials.append(wall_material(p["wall_young_Pa"]))
     ids = []
     for c, r in zip(centres, radii):
         b = utils.sphere(tuple(c + shift), float(r), material=water)
@@ -62,12 +69,12 @@ def main():
                         [Ip2_FrictMat_FrictMat_FrictPhys()], [Law2_ScGeom_FrictPhys_CundallStrack()]),
         NewtonIntegrator(damping=p["damping"], gravity=(0, -p["gravity"], 0), label="newton"),
     ]
-    timestep = dem.choose_time_step(p["density"], p["young_Pa"], radii.min(), radii.max(), p["dt_fraction"])
+    timestep = choose_time_step(p["density"], p["young_Pa"], radii.min(), radii.max(), p["dt_fraction"])
     O.dt = timestep["dt"]
     mass = sum(O.bodies[i].state.mass for i in ids)
     depth = ly
     scale = mass * p["gravity"] * depth
-    record = dem.Record(["time", "Ek_over_mgH", "surface_y"])
+    record = Record(["time", "Ek_over_mgH", "surface_y"])
 
     def sample():
         ek = sum(0.5 * O.bodies[i].state.mass * O.bodies[i].state.vel.squaredNorm() for i in ids)
@@ -84,8 +91,8 @@ def main():
         lambda s: f"time cap {p['max_time_s']} s" if s["time"] >= p["max_time_s"] else None,
     ]
     every = max(1, int(round(p["check_interval_s"] / O.dt)))
-    dem.log(f"calving water settling: {len(ids)} particles, " + dem.describe_time_step(timestep))
-    reason, steps = dem.run_until(every, sample, stops, 10 ** 9)
+    log(f"calving water settling: {len(ids)} particles, " + describe_time_step(timestep))
+    reason, steps = run_until(every, sample, stops, 10 ** 9)
     settled = np.array([O.bodies[i].state.pos for i in ids])
     surface, lowest, highest = free_surface(settled, radii, g["left_wall_x"], g["ledge_edge_x"])
     status = "ok" if reason.startswith("at rest") else ("unstable" if reason.startswith("unstable") else "not settled")
@@ -96,7 +103,7 @@ def main():
         series = f.create_group("series")
         for c in record.columns:
             series.create_dataset(c, data=record.column(c))
-        attrs = dem.provenance(p, timestep, {
+        attrs = provenance(p, timestep, {
             "scene": "calving_settle", "status": status, "stop_reason": reason, "steps": steps,
             "settle_time_s": O.time, "wall_seconds": time.time() - wall_start, "particles": len(ids),
             "packing_file": os.path.abspath(args.packing), "packing": packing, "shape": "slab",
@@ -108,7 +115,7 @@ def main():
         for k, v in attrs.items():
             f.attrs[k] = v if isinstance(v, (int, float, str, np.number)) else json.dumps(v)
     os.replace(tmp, args.out)
-    dem.log(f"done: {reason}; surface at y = {surface:.3f} m (columns {lowest:.3f} to {highest:.3f}); {args.out}")
+    log(f"done: {reason}; surface at y = {surface:.3f} m (columns {lowest:.3f} to {highest:.3f}); {args.out}")
     if status != "ok":
         raise SystemExit(f"water did not settle: {reason}")
 

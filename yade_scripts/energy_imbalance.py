@@ -1,6 +1,6 @@
 """The relative energy imbalance of a run: plain numpy, no YADE.
 
-One definition for the YADE scripts (dem.energy_balance stores it with each record) and for
+One definition for the YADE scripts (dem.energies.energy_balance stores it with each record) and for
 analysis/energy_balance.py (recomputes it from any record file).
 """
 import numpy as np

@@ -5,10 +5,10 @@
 The plate (packing box lx x ly x lz) is pulled along y: the particles touching the faces y = 0 and
 y = ly are the clamps, moved kinematically at -v and +v (each clamp at the velocity v, ramped over
 `ramp_time_s`). Bonds are the study's NRotBondPrms (one normal spring per bonded pair, stiffness
-normalK (R1+R2)/4, broken when d - (R1+R2) > breakDistance (R1+R2); `dem.nrot_bond_packing`),
+normalK (R1+R2)/4, broken when d - (R1+R2) > breakDistance (R1+R2); `nrot_bond_packing`),
 rotations are blocked and the moment law is off (`rotations: true` runs the rotational law instead,
 for the benchmark only). Unbonded particles touch frictionally (mu = `friction`); the study's
-linear viscous damping (force -viscosity m v) is applied by LinearDragEngines (`dem.viscous_drag_engines`).
+linear viscous damping (force -viscosity m v) is applied by LinearDragEngines (`viscous_drag_engines`).
 No gravity. A run stops once no path of intact bonds links the two clamps (plus a short tail of
 `tail_fraction` x that strain), or when the stress stayed below `zero_stress_fraction` of its peak over
 a strain `zero_stress_strain`, or at `strain_cap`; the calibration pull (`calibration`, 1 mm/s) stops
@@ -24,26 +24,36 @@ import time
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
-import dem  # noqa: E402
+from dem.cli import parse_args  # noqa: E402
+from dem.engines import add_python_engine, cohesive_engines, viscous_drag_engines  # noqa: E402
+from dem.log import log  # noqa: E402
+from dem.nrot import nrot_bond_packing, nrot_material, nrot_network_time_step  # noqa: E402
+from dem.packing_input import load_packing  # noqa: E402
+from dem.provenance import provenance  # noqa: E402
+from dem.records import Record  # noqa: E402
+from dem.run_loop import install_signal_handlers, run_until  # noqa: E402
+from dem.stops import PeakDrop  # noqa: E402
+from dem.time_step import choose_time_step, network_time_step  # noqa: E402
+from dem.watchdog import Watchdog  # noqa: E402
 
-args, p = dem.parse_args(extra=["packing"])
-dem.install_signal_handlers()
+args, p = parse_args(extra=["packing"])
+install_signal_handlers()
 wall_start = time.time()
-centres, radii, packing = dem.load_packing(args.packing)
+centres, radii, packing = load_packing(args.packing)
 lx, ly, lz = packing["dims"]
 n = len(radii)
 normal_k, rho, speed = p["normalK_Pa"], p["density"], p["velocity"]
 rotations = bool(p.get("rotations", False))
-timestep = dem.choose_time_step(rho, normal_k, radii.min(), radii.max(), p["dt_fraction"], p["allow_dt_above_bound"])
+timestep = choose_time_step(rho, normal_k, radii.min(), radii.max(), p["dt_fraction"], p["allow_dt_above_bound"])
 O.dt = timestep["dt"]
 
 # --- scene: bonded plate, two clamp layers, viscous drag --------------------------------------------
-mat = O.materials.append(dem.nrot_material(normal_k, p["shearK_Pa"], rho, p["friction"], rotations))
+mat = O.materials.append(nrot_material(normal_k, p["shearK_Pa"], rho, p["friction"], rotations))
 for c, r in zip(centres, radii):
     O.bodies.append(utils.sphere(tuple(c), float(r), material=mat))
-engines = dem.cohesive_engines(p["bond_detection_factor"], 0.0)
+engines = cohesive_engines(p["bond_detection_factor"], 0.0)
 O.engines = engines
-pairs = dem.nrot_bond_packing(normal_k, p["break_distance"], rotations)
+pairs = nrot_bond_packing(normal_k, p["break_distance"], rotations)
 
 y_low, y_high = (centres[:, 1] - radii).min(), (centres[:, 1] + radii).max()
 gap = p["clamp_gap"] * radii.min()
@@ -57,12 +67,12 @@ free = [i for i in range(n) if i not in clamped]
 if not rotations:
     for i in free:
         O.bodies[i].state.blockedDOFs = "XYZ"  # no rotational degrees of freedom (NRot)
-drag, drag_error = dem.viscous_drag_engines(free, p["viscosity"], p["drag_bins"])
+drag, drag_error = viscous_drag_engines(free, p["viscosity"], p["drag_bins"])
 O.engines = O.engines[:-1] + drag + [O.engines[-1]]
 
 # --- time step: the stable one of the network as built, and the study's own step as a ceiling --------
-timestep["dt_bound_network_nrot"] = dem.nrot_network_time_step(contact_young=normal_k, rotations=rotations)
-timestep["dt_bound_network_dem"] = dem.network_time_step()  # skips clamp bonds: recorded for comparison only
+timestep["dt_bound_network_nrot"] = nrot_network_time_step(contact_young=normal_k, rotations=rotations)
+timestep["dt_bound_network_dem"] = network_time_step()  # skips clamp bonds: recorded for comparison only
 tightest = min(timestep["dt_bound_eq21"], timestep["dt_bound_pwave"], timestep["dt_bound_network_nrot"])
 timestep["dt_bound_network"] = timestep["dt_bound_network_nrot"]
 timestep["dt_stable"] = timestep["dt_fraction"] * tightest
@@ -102,7 +112,7 @@ class ClampRamp:
 
 ramp = ClampRamp(p["ramp_time_s"])
 ramp_every = max(1, int(p["ramp_time_s"] / O.dt / 100))  # 100 velocity increments over the ramp
-dem.add_python_engine("ramp", ramp, "apply", ramp_every)
+add_python_engine("ramp", ramp, "apply", ramp_every)
 ramp.apply()
 
 # --- what is measured -------------------------------------------------------------------------------
@@ -111,7 +121,7 @@ bond_index = {pair: k for k, pair in enumerate(pairs)}
 break_time = np.full(len(pairs), -1.0)
 break_strain = np.full(len(pairs), np.nan)
 y_top0, y_bottom0 = O.bodies[top[0]].state.pos[1], O.bodies[bottom[0]].state.pos[1]
-record = dem.Record(["step", "time", "strain", "stress", "Ek_linear", "E_bonds", "bonds_intact",
+record = Record(["step", "time", "strain", "stress", "Ek_linear", "E_bonds", "bonds_intact",
                      "bonds_broken", "connected", "W_external", "E_drag"])
 work = {"W": 0.0, "E_drag": 0.0, "f": (0.0, 0.0), "y": (y_bottom0, y_top0), "t": 0.0, "drag_power": 0.0}
 alive = set(pairs)  # bonds not yet broken
@@ -209,7 +219,7 @@ class SplitStop:
         return None
 
 
-watchdog = dem.Watchdog(speed, energy_floor=0.5 * normal_k * area * ly * 1e-12)
+watchdog = Watchdog(speed, energy_floor=0.5 * normal_k * area * ly * 1e-12)
 split = SplitStop(p["tail_fraction"], p["zero_stress_fraction"], p["zero_stress_strain"])
 stops = [watchdog.check, split.check,
          lambda s: f"strain cap {p['strain_cap']}" if s["strain"] >= p["strain_cap"] else None]
@@ -217,7 +227,7 @@ if p["calibration"]:
     # The calibration pull only gives the modulus, fitted between fractions of the peak stress
     # (analysis/stretching.py, macro_young): it stops once the stress has dropped after its peak.
     # Only once 1 % of the bonds broke, so that a ringing start cannot end it.
-    calibration_drop = dem.PeakDrop(p["calibration_drop_fraction"])
+    calibration_drop = PeakDrop(p["calibration_drop_fraction"])
 
     def calibration_stop(s):
         why = calibration_drop.check(s["stress"])
@@ -226,17 +236,17 @@ if p["calibration"]:
     stops.append(calibration_stop)
 record_every = max(1, int(round(p["record_strain"] * ly / (2.0 * speed) / O.dt)))
 wave_speed_bond = math.sqrt(normal_k / rho)
-dem.log(f"stretching: {n} particles, {len(pairs)} bonds, clamps {len(bottom)}+{len(top)}, "
+log(f"stretching: {n} particles, {len(pairs)} bonds, clamps {len(bottom)}+{len(top)}, "
         + f"dt={O.dt:.3e} s limited by {timestep['dt_limited_by']} (stable {timestep['dt_stable']:.3e}: Eq.21 "
         f"{timestep['dt_bound_eq21']:.3e}, P-wave {timestep['dt_bound_pwave']:.3e}, network "
         f"{timestep['dt_bound_network_nrot']:.3e}; resolution {timestep['dt_resolution']:.3e})"
         + f", v={speed:.3e} m/s each clamp, record every {record_every} steps, "
         f"rotations={rotations}")
 run_start, cpu_start = time.time(), time.process_time()
-reason, steps = dem.run_until(record_every, sample, stops, p["max_steps"], progress_every=50)
+reason, steps = run_until(record_every, sample, stops, p["max_steps"], progress_every=50)
 run_seconds, cpu_seconds = time.time() - run_start, time.process_time() - cpu_start
 status = "unstable" if reason.startswith("unstable") else "ok"
-record.write(args.out, dem.provenance(p, timestep, {
+record.write(args.out, provenance(p, timestep, {
     "scene": "stretching",
     "status": status,
     "stop_reason": reason,
@@ -276,4 +286,4 @@ record.write(args.out, dem.provenance(p, timestep, {
     "bond_break_time": break_time,
     "bond_break_strain": break_strain,
 })
-dem.log(f"done: {reason}; {steps} steps; {run_seconds:.1f} s wall, {cpu_seconds:.1f} s CPU; record {args.out}")
+log(f"done: {reason}; {steps} steps; {run_seconds:.1f} s wall, {cpu_seconds:.1f} s CPU; record {args.out}")

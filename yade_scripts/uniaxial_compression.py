@@ -11,7 +11,7 @@ watchdog sees a numerical blow-up (checked at every record and, cheaply, every 0
 
 Energy balance per record: W_external (platen work) against Ek_linear + Ek_rotational + the intact
 bonds' E_normal, E_shear, E_bending, E_twisting + E_contacts (particle contacts) + E_walls (platen
-contacts) + E_damping + E_friction + E_released (broken bonds, dem.BondBook) + E_gravity (YADE's
+contacts) + E_damping + E_friction + E_released (broken bonds, BondBook) + E_gravity (YADE's
 gravWork, 0 without gravity); the relative imbalance
 goes into the record's attributes (energy_imbalance, energy_imbalance_max; docs/stability.md).
 The stability sweep (rules/stability.smk) sets `network_bound: false`: dt is then dt_fraction x
@@ -23,51 +23,66 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
-import dem  # noqa: E402
+from dem.bond_book import BondBook  # noqa: E402
+from dem.bonding import bond_packing  # noqa: E402
+from dem.checkpoint import Checkpoint  # noqa: E402
+from dem.cli import parse_args  # noqa: E402
+from dem.energies import ENERGY_TERMS, WallWork, energy_balance, gravity_energy, kinetic_energies, wall_contact_energy  # noqa: E402
+from dem.engines import add_python_engine, cohesive_engines  # noqa: E402
+from dem.loading import VelocityRamp  # noqa: E402
+from dem.log import log  # noqa: E402
+from dem.materials import cohesive_material, wall_material  # noqa: E402
+from dem.packing_input import load_packing  # noqa: E402
+from dem.provenance import provenance  # noqa: E402
+from dem.records import Record  # noqa: E402
+from dem.run_loop import install_signal_handlers, run_until  # noqa: E402
+from dem.stops import PeakDrop  # noqa: E402
+from dem.time_step import apply_network_bound, choose_time_step, describe_time_step, network_time_step  # noqa: E402
+from dem.watchdog import Watchdog  # noqa: E402
 
 
-args, p = dem.parse_args(extra=["packing"])
-dem.install_signal_handlers()
+args, p = parse_args(extra=["packing"])
+install_signal_handlers()
 wall_start = time.time()
-centres, radii, packing = dem.load_packing(args.packing)
+centres, radii, packing = load_packing(args.packing)
 radius = packing["dims"][0]
 # Platens just touching the outermost spheres: the packing's own walls overlapped them slightly,
 # and that overlap at the bond modulus would pre-stress the sample.
 z_low, z_high = (centres[:, 2] - radii).min(), (centres[:, 2] + radii).max()
 height = z_high - z_low
 E, nu, rho = p["young_Pa"], p["poisson"], p["density"]
-timestep = dem.choose_time_step(rho, E, radii.min(), radii.max(), p["dt_fraction"], p["allow_dt_above_bound"])
+timestep = choose_time_step(rho, E, radii.min(), radii.max(), p["dt_fraction"], p["allow_dt_above_bound"])
 O.dt = timestep["dt"]
 
 # --- scene: bonded spheres between two frictionless platens --------------------------------------
-bonded = O.materials.append(dem.cohesive_material(E, nu, rho, p["friction"]))
-walls = O.materials.append(dem.wall_material(E))
+bonded = O.materials.append(cohesive_material(E, nu, rho, p["friction"]))
+walls = O.materials.append(wall_material(E))
 for c, r in zip(centres, radii):
     O.bodies.append(utils.sphere(tuple(c), float(r), material=bonded))
 bottom = O.bodies.append(utils.wall((0, 0, z_low), axis=2, sense=1, material=walls))
 top = O.bodies.append(utils.wall((0, 0, z_high), axis=2, sense=-1, material=walls))
-O.engines = dem.cohesive_engines(p["bond_detection_factor"], p["damping"],
+O.engines = cohesive_engines(p["bond_detection_factor"], p["damping"],
                                  extra_bound=[Bo1_Wall_Aabb()], extra_geom=[Ig2_Wall_Sphere_ScGeom()])
 if p.get("gravity", 0.0):  # left out (a laboratory test); only analysis/leave_out_savings.py switches it on
     O.engines[-1].gravity = (0, 0, -float(p["gravity"]))
 O.trackEnergy = True
-bonds_initial = dem.bond_packing(E, nu, p["cohesion_Pa"], p["tan_angle"], p["criterion"])
+bonds_initial = bond_packing(E, nu, p["cohesion_Pa"], p["tan_angle"], p["criterion"])
 if p.get("network_bound", True):
-    timestep = dem.apply_network_bound(timestep)
+    timestep = apply_network_bound(timestep)
 else:  # stability sweep: keep dt = dt_fraction x min(Eq. 21, P-wave); record the network's bound
-    timestep["dt_bound_network"] = dem.network_time_step()
+    timestep["dt_bound_network"] = network_time_step()
     timestep["dt_limited_by"] = "eq21" if timestep["dt_bound_eq21"] <= timestep["dt_bound_pwave"] else "pwave"
-book = dem.BondBook(E, nu, p["cohesion_Pa"], p["tan_angle"], p["friction"], p["criterion"])
+book = BondBook(E, nu, p["cohesion_Pa"], p["tan_angle"], p["friction"], p["criterion"])
 if p["criterion"] == "eq17":
-    dem.add_python_engine("bond_book", book, "check_eq17", p["eq17_every"])
+    add_python_engine("bond_book", book, "check_eq17", p["eq17_every"])
 
 wave_speed = math.sqrt(E / rho)
 velocity_over_c = min(p["velocity_over_c"], p["velocity_per_strength"] * p["cohesion_Pa"] / E)
 speed = velocity_over_c * wave_speed
 transit = height / wave_speed
 record_every = max(1, int(round(transit / O.dt / p["records_per_transit"])))
-ramp = dem.VelocityRamp([(bottom, (0, 0, speed)), (top, (0, 0, -speed))], p["ramp_transits"] * transit)
-dem.add_python_engine("ramp", ramp, "apply", 10)
+ramp = VelocityRamp([(bottom, (0, 0, speed)), (top, (0, 0, -speed))], p["ramp_transits"] * transit)
+add_python_engine("ramp", ramp, "apply", 10)
 ramp.apply()
 
 # --- what is measured -----------------------------------------------------------------------------
@@ -91,11 +106,11 @@ def mean_z(ids):
 
 
 gauge0 = mean_z(upper_gauge) - mean_z(lower_gauge)
-record = dem.Record(["step", "time", "strain_axial", "strain_axial_gauge", "strain_diametral", "stress_axial",
+record = Record(["step", "time", "strain_axial", "strain_axial_gauge", "strain_diametral", "stress_axial",
                      "bonds_intact", "E_normal", "E_shear", "E_bending", "E_twisting", "E_contacts", "Ek_linear",
                      "Ek_rotational", "W_external", "E_damping", "E_friction", "E_walls", "E_released",
                      "E_gravity"])
-work = dem.WallWork([bottom, top])  # work of the platens on the sample (updated by the watchdog too)
+work = WallWork([bottom, top])  # work of the platens on the sample (updated by the watchdog too)
 
 
 def sample():
@@ -107,43 +122,43 @@ def sample():
         "strain_diametral": sum(radial(i) / r0 for i, r0 in mantle_rho0.items()) / len(mantle_rho0) - 1.0,
         "stress_axial": 0.5 * (O.forces.f(top)[2] - O.forces.f(bottom)[2]) / area,
         "W_external": work.update(),
-        "E_walls": dem.wall_contact_energy((bottom, top)),
-        "E_gravity": dem.gravity_energy(),  # 0 unless param gravity (analysis/leave_out_savings.py)
+        "E_walls": wall_contact_energy((bottom, top)),
+        "E_gravity": gravity_energy(),  # 0 unless param gravity (analysis/leave_out_savings.py)
         "E_damping": O.energy["nonviscDamp"] if "nonviscDamp" in O.energy.keys() else 0.0,
         "E_friction": O.energy["shearDissip"] if "shearDissip" in O.energy.keys() else 0.0,
     }
     row.update(book.update())
-    row.update(dem.kinetic_energies())
+    row.update(kinetic_energies())
     record.add(**row)
     return row
 
 
-strength = dem.PeakDrop(p["stop_drop_fraction"])
+strength = PeakDrop(p["stop_drop_fraction"])
 # Energy floor: the elastic energy of the sample at a strain of 1e-9 (far below any load's in the first
 # steps; a floor at 1e-6 missed fused blow-ups of low-cohesion samples, whose kinetic energy stays small).
 # Quick checks every 1e-4 of the planned steps (at most one per record): a blow-up grows ~10x per step.
-watchdog = dem.Watchdog(speed, energy_floor=0.5 * E * area * height * 1e-18, work=work.update,
-                        every=max(1, min(record_every, p["max_steps"] // 10000)), terms=dem.ENERGY_TERMS)
+watchdog = Watchdog(speed, energy_floor=0.5 * E * area * height * 1e-18, work=work.update,
+                        every=max(1, min(record_every, p["max_steps"] // 10000)), terms=ENERGY_TERMS)
 ramp_strain = 2 * speed * p["ramp_transits"] * transit / height
 stops = [
     watchdog.check,
     lambda s: strength.check(s["stress_axial"]) if s["strain_axial"] > ramp_strain else None,
     lambda s: f"strain cap {p['strain_cap']}" if s["strain_axial"] >= p["strain_cap"] else None,
 ]
-dem.log(f"uniaxial compression: {len(radii)} particles, {bonds_initial} bonds, " + dem.describe_time_step(timestep)
+log(f"uniaxial compression: {len(radii)} particles, {bonds_initial} bonds, " + describe_time_step(timestep)
         + f", v={speed:.3e} m/s (v/c={velocity_over_c:.3g}), record every {record_every} steps")
 # Checkpoint and resume (config yade.checkpoint_minutes, off by default): the YADE scene and the Python state.
-checkpoint = dem.Checkpoint(args.out, args.checkpoint_minutes, p, inputs=[args.packing], started=wall_start,
+checkpoint = Checkpoint(args.out, args.checkpoint_minutes, p, inputs=[args.packing], started=wall_start,
                             objects={"record": record, "book": book, "work": work, "strength": strength, "ramp": ramp})
 first_step = O.iter  # after bonding (one step): the run's step 0 for the watchdog's steps to detection
 checkpoint.restore()
 loop_start, steps_start = time.time(), O.iter
-reason, steps = dem.run_until(record_every, sample, stops, p["max_steps"], checkpoint=checkpoint, watch=watchdog)
+reason, steps = run_until(record_every, sample, stops, p["max_steps"], checkpoint=checkpoint, watch=watchdog)
 loop_seconds, loop_steps = time.time() - loop_start, O.iter - steps_start  # this attempt's stepping loop
 status = "unstable" if reason.startswith("unstable") else "ok"
 peak_index = max(range(len(record.rows)), key=lambda k: record.rows[k][record.columns.index("stress_axial")])
 peak_time = record.rows[peak_index][record.columns.index("time")]
-record.write(args.out, dem.provenance(p, timestep, {
+record.write(args.out, provenance(p, timestep, {
     "scene": "uniaxial_compression",
     "status": status,
     "stop_reason": reason,
@@ -165,13 +180,13 @@ record.write(args.out, dem.provenance(p, timestep, {
     "wave_transits_to_peak": peak_time / transit,
     "ramp_time": p["ramp_transits"] * transit,
     **watchdog.provenance(p["max_steps"], first_step),
-    **dem.energy_balance(record),
+    **energy_balance(record),
     "energy_released_method": "state at the last BondBook.update (every record) before YADE broke the bond "
                               "(at its threshold if within 90 % of it), minus the pair's contact energy after and "
-                              "YADE's shearDissip share; exact at the break for eq17 (dem.BondBook)",
+                              "YADE's shearDissip share; exact at the break for eq17 (BondBook)",
     **checkpoint.provenance(),
 }))
 checkpoint.discard()
-balance = dem.energy_balance(record)
-dem.log(f"done: {reason}; {steps} steps; energy imbalance {balance['energy_imbalance']:.3e} "
+balance = energy_balance(record)
+log(f"done: {reason}; {steps} steps; energy imbalance {balance['energy_imbalance']:.3e} "
         f"(max {balance['energy_imbalance_max']:.3e}); record {args.out}")

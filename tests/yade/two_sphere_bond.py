@@ -13,25 +13,29 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), "..", "..", "yade_scripts"))
-import dem  # noqa: E402
+from dem.beam_law import beam_properties, beam_strengths  # noqa: E402
+from dem.bond_book import BondBook  # noqa: E402
+from dem.bonding import bond_packing  # noqa: E402
+from dem.engines import add_python_engine, cohesive_engines  # noqa: E402
+from dem.materials import cohesive_material  # noqa: E402
 
 mode, criterion = sys.argv[1], sys.argv[2]
 to_break = len(sys.argv) > 3 and sys.argv[3] == "break"
 E, nu, C, tan_angle, rho = 1e9, 0.25, 1e6, 0.5, 2000.0
 r1, r2 = 1.0e-3, 1.6e-3
 
-mat = O.materials.append(dem.cohesive_material(E, nu, rho, 0.4))
+mat = O.materials.append(cohesive_material(E, nu, rho, 0.4))
 s1 = O.bodies.append(utils.sphere((0, 0, 0), r1, material=mat, fixed=True))
 s2 = O.bodies.append(utils.sphere((r1 + r2, 0, 0), r2, material=mat))
-O.engines = dem.cohesive_engines(1.01, 0.0)
+O.engines = cohesive_engines(1.01, 0.0)
 O.dt = 1e-8
-bonds = dem.bond_packing(E, nu, C, tan_angle, criterion)
-book = dem.BondBook(E, nu, C, tan_angle, 0.4, criterion)
+bonds = bond_packing(E, nu, C, tan_angle, criterion)
+book = BondBook(E, nu, C, tan_angle, 0.4, criterion)
 if criterion == "eq17":
-    dem.add_python_engine("bond_book", book, "check_eq17", 1)
+    add_python_engine("bond_book", book, "check_eq17", 1)
 
-beam = dem.beam_properties(E, nu, r1, r2)
-strength = dem.beam_strengths(C, beam)
+beam = beam_properties(E, nu, r1, r2)
+strength = beam_strengths(C, beam)
 b = O.bodies[s2]
 # blocked DOFs (the driven one included; the one left free is not excited by the mode),
 # predicted stiffness, predicted strength

@@ -1,0 +1,138 @@
+"""Checkpoints: save a run every N minutes of wall time and resume from the last save.
+"""
+import json
+import os
+import sys
+import time
+
+from yade import *  # noqa: F401,F403  (O, CohFrictPhys, engines... live in yade's namespace)
+import yade.config
+
+from dem.log import log
+from dem.run_loop import _signals
+
+
+def package_sources():
+    """The files of this package: a change to any of them makes a checkpoint another run's."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    return sorted(os.path.join(here, name) for name in os.listdir(here) if name.endswith(".py"))
+
+
+class Checkpoint:
+    """Saves a run every `every_minutes` of wall time; a restarted run continues from the last save.
+
+    One file beside the record, `<out>.checkpoint`: a pickle of the YADE scene (O.save, binary), the
+    scene script's Python-side state (`objects`) and a fingerprint of everything that defines the run
+    (params, the input files' contents, the scene script and this package, YADE's version). It is
+    written to `<out>.checkpoint.tmp` and renamed, so a kill while saving keeps the previous one
+    whole. `restore()` ignores a checkpoint with another fingerprint (a changed run starts afresh).
+    The record is still written only once, at the end (Record.write, atomic); `discard()` removes the
+    checkpoint after that, so neither a failed nor a resumed job ever touches a finished output.
+
+    objects: name -> object to carry over: a dict (restored in place) or an object with a __dict__
+    (its attributes are restored); their contents must pickle (numbers, lists, dicts, minieigen vectors).
+    every_minutes <= 0 switches it off: nothing is saved or restored. `started`: the run's start
+    (time.time(), default now), so that wall_seconds() counts the set-up of every attempt too.
+    """
+
+    def __init__(self, out, every_minutes, params, inputs=(), objects=None, started=None):
+        self.path = out + ".checkpoint"
+        self.every = 60.0 * max(0.0, float(every_minutes or 0.0))
+        self.objects = dict(objects or {})
+        self.fingerprint = self._fingerprint(params, inputs)
+        self.started = time.time() if started is None else started
+        self.last_save = time.time()
+        self.resumed_from_step = 0
+        self.wall_seconds_before = 0.0  # wall time of the attempts before this one
+        self.saves = 0
+
+    @staticmethod
+    def _fingerprint(params, inputs):
+        import hashlib
+        digest = hashlib.sha256(json.dumps(params, sort_keys=True).encode())
+        for path in list(inputs) + [os.path.abspath(sys.argv[0])] + package_sources():
+            with open(path, "rb") as f:
+                digest.update(hashlib.sha256(f.read()).digest())
+        digest.update(str(yade.config.version).encode())
+        return digest.hexdigest()
+
+    @property
+    def enabled(self):
+        return self.every > 0
+
+    def restore(self):
+        """Load this run's last checkpoint if there is one; return the step it resumes at (0: none)."""
+        import pickle
+        if not self.enabled or not os.path.exists(self.path):
+            return 0
+        try:
+            with open(self.path, "rb") as f:
+                saved = pickle.load(f)
+        except Exception as e:  # a truncated file cannot come from save(); be safe anyway
+            log(f"checkpoint {self.path} unreadable ({e}): starting from step 0")
+            return 0
+        if saved.get("fingerprint") != self.fingerprint:
+            log(f"checkpoint {self.path} is from another run (params, inputs or code differ): starting from step 0")
+            return 0
+        scene = self.path + ".load.yade.gz"
+        with open(scene, "wb") as f:
+            f.write(saved["scene"])
+        O.load(scene)
+        os.remove(scene)
+        for name, state in saved["objects"].items():
+            obj = self.objects[name]
+            if isinstance(obj, dict):
+                obj.clear()
+                obj.update(state)
+            else:
+                obj.__dict__.update(state)
+        self.resumed_from_step = O.iter
+        self.wall_seconds_before = saved["wall_seconds"]
+        log(f"resumed from the checkpoint of step {O.iter} (t={O.time:.3e}s, {saved['wall_seconds']:.0f} s of "
+            "wall time before)")
+        return O.iter
+
+    def save(self):
+        import pickle
+        scene = self.path + ".save.yade.gz"
+        O.save(scene)
+        with open(scene, "rb") as f:
+            blob = {"fingerprint": self.fingerprint, "step": O.iter, "time": O.time, "scene": f.read(),
+                    "wall_seconds": self.wall_seconds(),
+                    "objects": {name: dict(obj) if isinstance(obj, dict) else dict(obj.__dict__)
+                                for name, obj in self.objects.items()}}
+        os.remove(scene)
+        tmp = self.path + ".tmp"
+        with open(tmp, "wb") as f:
+            pickle.dump(blob, f, protocol=pickle.HIGHEST_PROTOCOL)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, self.path)
+        self.last_save = time.time()
+        self.saves += 1
+        log(f"checkpoint at step {O.iter}: {self.path}")
+
+    def at_chunk_end(self):
+        """Called by run_until between chunks: save if due; after a deferred signal, save and exit."""
+        if not self.enabled:
+            return
+        signum = _signals["pending"]
+        if signum is not None or time.time() - self.last_save >= self.every:
+            self.save()
+        if signum is not None:
+            log(f"signal {signum}: stopped at step {O.iter} after the checkpoint, without writing a record")
+            os._exit(128 + signum)
+
+    def wall_seconds(self):
+        """Wall time of this run over all its attempts so far."""
+        return self.wall_seconds_before + time.time() - self.started
+
+    def discard(self):
+        """Remove the checkpoint (call after the record is written)."""
+        for path in (self.path, self.path + ".tmp", self.path + ".save.yade.gz", self.path + ".load.yade.gz"):
+            if os.path.exists(path):
+                os.remove(path)
+
+    def provenance(self):
+        return {"checkpoint_minutes": self.every / 60.0, "checkpoints_saved": self.saves,
+                "resumed_from_step": self.resumed_from_step, "wall_seconds_before_resume": self.wall_seconds_before}

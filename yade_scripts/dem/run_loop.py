@@ -1,0 +1,80 @@
+"""The run loop: every time step of a scene, the chunks between records, stop checks and signals.
+"""
+import os
+import signal
+
+from yade import *  # noqa: F401,F403  (O, CohFrictPhys, engines... live in yade's namespace)
+
+from dem.log import log
+
+
+_signals = {"defer": False, "pending": None}  # set by run_until when a Checkpoint is enabled
+
+
+def install_signal_handlers():
+    """SIGTERM/SIGINT (Slurm preemption, Ctrl-C) end YADE without writing a record.
+
+    While `run_until` runs with an enabled Checkpoint, the first signal only asks for a last
+    checkpoint at the end of the current chunk (then the run exits the same way); a second one exits at once.
+    """
+    def handler(signum, _frame):
+        if _signals["defer"] and _signals["pending"] is None:
+            _signals["pending"] = signum
+            log(f"signal {signum}: saving a checkpoint at the end of this chunk, then stopping")
+            return
+        log(f"signal {signum}: stopping without writing a record")
+        os._exit(128 + signum)
+    signal.signal(signal.SIGTERM, handler)
+    signal.signal(signal.SIGINT, handler)
+
+
+def advance(_dem_steps):
+    """Run `_dem_steps` time steps: O.step() in a loop, not O.run(n, True), which waits about 40 ms per
+    call (measured), more than the steps themselves in small scenes.
+
+    Every O.step() of a scene goes through here, and the local names start with `_dem_`: while a
+    PyRunner is active, YADE 2023.02a copies the local variables of the Python frame that calls
+    O.step() into __main__, i.e. into the scene script's globals (a local `n` of the run loop once
+    overwrote the stretching script's particle count; tests/test_run_loop.py shows it).
+    """
+    for _dem_step in range(_dem_steps):
+        O.step()
+
+
+def run_until(record_every, sample, stops, max_steps, progress_every=10, checkpoint=None, watch=None):
+    """Advance in chunks of `record_every` steps, calling `sample()` after each chunk.
+
+    `sample()` records one row and returns a dict for the stop checks; `stops` is a list of callables
+    taking that dict and returning a reason string or None. Returns (stop_reason, steps).
+    `checkpoint` (a Checkpoint, already restored): saved at the end of a chunk, after the stop checks,
+    whenever its interval has passed or a signal asked for it (see install_signal_handlers).
+    `watch` (a Watchdog with `every` > 0): its `quick()` runs every `every` steps inside a chunk; when it
+    trips, the chunk ends there, one last row is recorded and its reason is returned.
+    """
+    n = 0
+    reason = None
+    every = watch.every if watch is not None else 0
+    if checkpoint is not None and checkpoint.enabled:
+        _signals["defer"] = True
+    while reason is None:
+        todo = min(record_every, max(1, max_steps - O.iter))  # never past max_steps
+        while todo > 0 and reason is None:
+            chunk = min(todo, every - O.iter % every) if every else todo
+            advance(chunk)
+            todo -= chunk
+            if every and O.iter % every == 0:
+                reason = watch.quick()
+        state = sample()
+        n += 1
+        for stop in ([] if reason else stops):
+            reason = stop(state)
+            if reason:
+                break
+        if reason is None and O.iter >= max_steps:
+            reason = f"step cap {max_steps}"
+        if reason is None and checkpoint is not None:
+            checkpoint.at_chunk_end()
+        if n % progress_every == 0 or reason:
+            log("step {} t={:.3e}s {}".format(
+                O.iter, O.time, " ".join(f"{k}={v:.4g}" for k, v in state.items() if isinstance(v, float))))
+    return reason, O.iter
