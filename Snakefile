@@ -24,6 +24,7 @@ include: "rules/stretching.smk"
 include: "rules/ladder.smk"
 include: "rules/audit.smk"
 include: "rules/stability.smk"
+include: "rules/radius_ratio.smk"
 
 
 rule all:

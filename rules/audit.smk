@@ -63,3 +63,26 @@ rule leave_out_savings:
         " --runs {params.runs} --compression-packing {input.compression} --brazilian-packing {input.brazilian}"
         " --brazilian-run-id {params.brazilian_run} --stretching-packing {input.stretching}"
         " --calving-ice {input.ice} --calving-water {input.water} --steps 3000 --repeat 3 > {log} 2>&1"
+
+
+rule claims_before_after:
+    # Every claim's verdict on our grown packings (the last such run, kept in tables/grown_packer/) beside
+    # its verdict on the study's GenGeo packings (issue 11): a verdict that flips is a finding.
+    input:
+        before=[f"{RESULTS}/tables/grown_packer/{scene}_claims.csv" for scene in claims_scenes()],
+        after=[f"{RESULTS}/tables/{scene}_claims.csv" for scene in claims_scenes()],
+        code="analysis/claims_change.py",
+    output:
+        table=f"{RESULTS}/tables/claims_before_after.csv",
+        md=f"{RESULTS}/tables/claims_before_after.md",
+    params:
+        python=PYTHON,
+        before=lambda wildcards, input: os.path.dirname(input.before[0]),
+        after=lambda wildcards, input: os.path.dirname(input.after[0]),
+    log:
+        f"{RESULTS}/logs/claims_before_after.log",
+    resources:
+        **resources_for("tables"),
+    shell:
+        "{params.python} -m analysis.claims_change --before {params.before} --after {params.after}"
+        " --tables {params.after} > {log} 2>&1"

@@ -438,8 +438,19 @@ def ladder_outputs():
 from analysis.study_settings_audit import readings_from_config as audit_readings  # noqa: E402
 
 
+def claims_scenes():
+    """Scenes with a claims table (results/tables/<scene>_claims.csv) in this config."""
+    names = {"uniaxial_compression": "uniaxial", "brazilian": "brazilian", "stretching": "stretching",
+             "calving": "calving"}
+    return [names[s] for s in names if scene_enabled(s)]
+
+
 def audit_outputs():
-    return [f"{RESULTS}/tables/study_settings_audit.{ext}" for ext in ("csv", "md")]
+    outputs = [f"{RESULTS}/tables/study_settings_audit.{ext}" for ext in ("csv", "md")]
+    # the verdicts before (grown packer) and after (GenGeo); only where the grown packer's tables exist
+    if claims_scenes() and all(os.path.exists(f"{RESULTS}/tables/grown_packer/{s}_claims.csv") for s in claims_scenes()):
+        outputs += [f"{RESULTS}/tables/claims_before_after.{ext}" for ext in ("csv", "md")]
+    return outputs
 
 
 def study_outputs():
@@ -504,3 +515,37 @@ def stability_outputs():
     if not STABILITY_RUNS:
         return []
     return [f"{RESULTS}/tables/stability.csv", f"{RESULTS}/tables/stability.md"]
+
+
+# ------------------------------------------------------------------------------------------------
+# Radius-ratio question (rules/radius_ratio.smk): compression parameter sets on GenGeo cylinders of
+# several Rmax/Rmin; `snakemake radius_ratio`, not in the default target.
+
+RADIUS_RATIO = config.get("radius_ratio") or {}
+
+
+def radius_ratio_of(name):
+    rmin, rmax = config["packings"][name]["radius_range"]
+    return rmax / rmin
+
+
+def radius_ratio_run_params(wildcards):
+    """The compression set's own run parameters, on the packing of one radius ratio (JSON)."""
+    from types import SimpleNamespace
+
+    params = json.loads(uniaxial_run_params(SimpleNamespace(set_id=wildcards.set_id)))
+    params.update({"packing": wildcards.packing, "radius_ratio": radius_ratio_of(wildcards.packing),
+                   "seed": config["packings"][wildcards.packing]["seed"]})
+    return json.dumps(params, sort_keys=True)
+
+
+def radius_ratio_records():
+    return expand(f"{RESULTS}/runs/radius_ratio/{{packing}}/{{set_id}}.h5",
+                  packing=RADIUS_RATIO.get("packings", []), set_id=RADIUS_RATIO.get("sets", []))
+
+
+def radius_ratio_outputs():
+    if not RADIUS_RATIO.get("packings"):
+        return []
+    return ([f"{RESULTS}/tables/uniaxial_radius_ratio{part}.{ext}" for part in ("", "_runs") for ext in ("csv", "md")]
+            + [f"{RESULTS}/figures/uniaxial_radius_ratio.png"])

@@ -33,7 +33,7 @@ from dem.engines import add_python_engine, cohesive_engines  # noqa: E402
 from dem.loading import VelocityRamp  # noqa: E402
 from dem.log import log  # noqa: E402
 from dem.materials import cohesive_material, wall_material  # noqa: E402
-from dem.packing_input import load_packing  # noqa: E402
+from dem.packing_input import load_packing, packer_bond_pairs  # noqa: E402
 from dem.provenance import provenance  # noqa: E402
 from dem.records import Record  # noqa: E402
 from dem.run_loop import install_signal_handlers, run_until  # noqa: E402
@@ -68,7 +68,8 @@ top = O.bodies.append(utils.wall((0, y_high, 0), axis=1, sense=-1, material=plat
 O.engines = cohesive_engines(p["bond_detection_factor"], p["damping"],
                                  extra_bound=[Bo1_Wall_Aabb()], extra_geom=[Ig2_Wall_Sphere_ScGeom()])
 O.trackEnergy = True
-bonds_initial = bond_packing(E, nu, p["cohesion_Pa"], p["tan_angle"], p["criterion"])
+bonds_initial = bond_packing(E, nu, p["cohesion_Pa"], p["tan_angle"], p["criterion"],
+                             packer_bond_pairs(args.packing, range(n_particles)))
 timestep = apply_network_bound(timestep)
 book = BondBook(E, nu, p["cohesion_Pa"], p["tan_angle"], p["friction"], p["criterion"])
 if p["criterion"] == "eq17":

@@ -39,7 +39,7 @@ from dem.cli import parse_args  # noqa: E402
 from dem.engines import cohesive_engines  # noqa: E402
 from dem.log import log  # noqa: E402
 from dem.materials import cohesive_material, wall_material  # noqa: E402
-from dem.packing_input import load_packing  # noqa: E402
+from dem.packing_input import load_packing, packer_bond_pairs  # noqa: E402
 from dem.provenance import provenance  # noqa: E402
 from dem.records import Record  # noqa: E402
 from dem.run_loop import advance, install_signal_handlers, run_until  # noqa: E402
@@ -67,6 +67,7 @@ ledge_y = surface_y + p["height_m"]
 tip_x = edge_x - p["overhang_m"]
 ice_c = ice_c + np.array([right_x - lx, ledge_y, 0.0])  # right face on the right wall, bottom on the ledge
 keep = ice_c[:, 0] >= tip_x
+ice_rows = np.flatnonzero(keep)  # packing rows of the ice kept in this scenario
 ice_c, ice_r = ice_c[keep], ice_r[keep]
 
 E_ice, nu = ice_p["young_Pa"], ice_p["poisson"]
@@ -84,6 +85,9 @@ def planar_sphere(c, r, mat):
 
 
 ice_ids = [planar_sphere(c, r, ice_mat) for c, r in zip(ice_c, ice_r)]
+ice_body_of_row = [None] * len(keep)
+for row, body in zip(ice_rows, ice_ids):
+    ice_body_of_row[row] = body
 water_ids = [planar_sphere(c, r, water_mat) for c, r in zip(water_c, water_r)]
 water_set = set(water_ids)
 overhang_ids = [i for i, c in zip(ice_ids, ice_c) if c[0] < edge_x]
@@ -124,7 +128,8 @@ timestep["dt_material"] = "ice" if ts_ice["dt"] <= ts_water["dt"] else "water"
 timestep["dt_water"] = ts_water["dt"]
 timestep["dt_ice"] = ts_ice["dt"]
 O.dt = timestep["dt"]
-bonds_initial = bond_packing(E_ice, nu, ice_p["cohesion_Pa"], ice_p["tan_angle"], "yade")
+bonds_initial = bond_packing(E_ice, nu, ice_p["cohesion_Pa"], ice_p["tan_angle"], "yade",
+                             packer_bond_pairs(args.ice, ice_body_of_row))
 timestep = apply_network_bound(timestep, p["allow_dt_above_bound"])
 bond_list = [i for i in O.interactions if is_bond(i)]
 # Rattlers of the packing (ice particles without a single bond) are not part of the glacier: removed.

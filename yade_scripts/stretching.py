@@ -28,7 +28,7 @@ from dem.cli import parse_args  # noqa: E402
 from dem.engines import add_python_engine, cohesive_engines, viscous_drag_engines  # noqa: E402
 from dem.log import log  # noqa: E402
 from dem.nrot import nrot_bond_packing, nrot_material, nrot_network_time_step  # noqa: E402
-from dem.packing_input import load_packing  # noqa: E402
+from dem.packing_input import load_packing, packer_bond_pairs  # noqa: E402
 from dem.provenance import provenance  # noqa: E402
 from dem.records import Record  # noqa: E402
 from dem.run_loop import install_signal_handlers, run_until  # noqa: E402
@@ -53,7 +53,7 @@ for c, r in zip(centres, radii):
     O.bodies.append(utils.sphere(tuple(c), float(r), material=mat))
 engines = cohesive_engines(p["bond_detection_factor"], 0.0)
 O.engines = engines
-pairs = nrot_bond_packing(normal_k, p["break_distance"], rotations)
+pairs = nrot_bond_packing(normal_k, p["break_distance"], rotations, packer_bond_pairs(args.packing, range(n)))
 
 y_low, y_high = (centres[:, 1] - radii).min(), (centres[:, 1] + radii).max()
 gap = p["clamp_gap"] * radii.min()

@@ -32,7 +32,7 @@ from dem.engines import add_python_engine, cohesive_engines  # noqa: E402
 from dem.loading import VelocityRamp  # noqa: E402
 from dem.log import log  # noqa: E402
 from dem.materials import cohesive_material, wall_material  # noqa: E402
-from dem.packing_input import load_packing  # noqa: E402
+from dem.packing_input import load_packing, packer_bond_pairs  # noqa: E402
 from dem.provenance import provenance  # noqa: E402
 from dem.records import Record  # noqa: E402
 from dem.run_loop import install_signal_handlers, run_until  # noqa: E402
@@ -66,7 +66,8 @@ O.engines = cohesive_engines(p["bond_detection_factor"], p["damping"],
 if p.get("gravity", 0.0):  # left out (a laboratory test); only analysis/leave_out_savings.py switches it on
     O.engines[-1].gravity = (0, 0, -float(p["gravity"]))
 O.trackEnergy = True
-bonds_initial = bond_packing(E, nu, p["cohesion_Pa"], p["tan_angle"], p["criterion"])
+bonds_initial = bond_packing(E, nu, p["cohesion_Pa"], p["tan_angle"], p["criterion"],
+                             packer_bond_pairs(args.packing, range(len(radii))))
 if p.get("network_bound", True):
     timestep = apply_network_bound(timestep)
 else:  # stability sweep: keep dt = dt_fraction x min(Eq. 21, P-wave); record the network's bound

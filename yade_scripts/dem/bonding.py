@@ -1,6 +1,7 @@
 """Bonding a packing and imposing the beam law (Eq. 19) on every bond.
 """
 from yade import *  # noqa: F401,F403  (O, CohFrictPhys, engines... live in yade's namespace)
+from yade import utils
 from yade.minieigenHP import Vector3
 
 from dem.beam_law import beam_properties, beam_strengths
@@ -10,27 +11,41 @@ def is_bond(i):
     return isinstance(i.phys, CohFrictPhys) and not i.phys.cohesionBroken
 
 
-def create_bonds():
-    """One step at a vanishing time step: YADE creates a cohesive interaction for every pair within the
-    detection range without moving anything; the detection range then goes back to contact."""
-    dt_run = O.dt
-    O.dt = 1e-30
-    O.step()
-    O.dt = dt_run
-    O.engines[1].boundDispatcher.functors[0].aabbEnlargeFactor = 1.0
-    O.engines[2].geomDispatcher.functors[0].interactionDetectionFactor = 1.0
+def create_bonds(pairs=None):
+    """Create the cohesive interactions, then set the detection range back to contact.
+
+    pairs None: one step at a vanishing time step, in which YADE bonds every pair within the detection
+    range without moving anything. pairs a list of body-id pairs (the packer's bond list): exactly those
+    pairs, each with its own gap, and no other. YADE's Ip2 makes a new interaction cohesive (and stores
+    the pair's initial orientation) while setCohesionNow is on; it is switched off before the first step,
+    so that no pair outside the list becomes a bond then.
+    """
+    collider, interaction_loop = O.engines[1], O.engines[2]
+    if pairs is None:
+        dt_run = O.dt
+        O.dt = 1e-30
+        O.step()
+        O.dt = dt_run
+    else:
+        cohesion = interaction_loop.physDispatcher.functors[0]
+        cohesion.setCohesionNow = True
+        for a, b in pairs:
+            utils.createInteraction(int(a), int(b))
+        cohesion.setCohesionNow = False
+    collider.boundDispatcher.functors[0].aabbEnlargeFactor = 1.0
+    interaction_loop.geomDispatcher.functors[0].interactionDetectionFactor = 1.0
 
 
-def bond_packing(E, nu, cohesion, tan_angle, criterion):
-    """Bond every pair within the detection range and impose the beam law exactly on each bond.
+def bond_packing(E, nu, cohesion, tan_angle, criterion, pairs=None):
+    """Bond the packing and impose the beam law exactly on each bond.
 
-    Must be called once the engines from `cohesive_engines` are in O.engines. Runs one step at a
-    vanishing time step so that YADE creates the cohesive interactions without moving anything,
-    then per bond: beam stiffnesses (Eq. 19), strengths (Eq. 18 in forces), and the equilibrium
+    Must be called once the engines from `cohesive_engines` are in O.engines. The bonds are the listed
+    `pairs` (the packer's bond list, see create_bonds) or, without a list, every pair within the
+    detection range. Then per bond: beam stiffnesses (Eq. 19), strengths (Eq. 18 in forces), and the equilibrium
     penetration `unp` set to the present overlap so bonds across small gaps start stress-free.
     Returns the number of bonds.
     """
-    create_bonds()
+    create_bonds(pairs)
     count = 0
     for i in O.interactions:
         if not isinstance(i.phys, CohFrictPhys):

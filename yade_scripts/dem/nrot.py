@@ -33,17 +33,17 @@ def nrot_material(normal_k, shear_k, density, friction, rotations=False, label="
                        etaRoll=-1, etaTwist=-1, label=label)
 
 
-def nrot_bond_packing(normal_k, break_distance, rotations=False):
-    """Bond every pair within the detection range as an NRotBondPrms spring; return the bonded pairs.
+def nrot_bond_packing(normal_k, break_distance, rotations=False, pairs=None):
+    """Bond the packing with NRotBondPrms springs; return the bonded pairs.
 
-    Call once the engines are in O.engines (one step at a vanishing dt creates the bonds, as in
-    `bond_packing`). Per bond: kn = normalK (R1+R2)/4, no shear spring (ks = 0), no moments (kr = ktw
+    Call once the engines are in O.engines. The bonds are the listed `pairs` (the packer's bond list)
+    or every pair within the detection range (bonding.create_bonds, as in `bond_packing`). Per bond: kn = normalK (R1+R2)/4, no shear spring (ks = 0), no moments (kr = ktw
     = 0; with `rotations` the beam values of Eq. 19 with E = normalK, for the benchmark only), stress-
     free at the initial distance d0 (unp = R1+R2-d0), and ESyS's break rule: broken when
     d - (R1+R2) > breakDistance (R1+R2), i.e. YADE's tension threshold
     normalAdhesion = kn (d - d0) at that d = kn (breakDistance (R1+R2) + R1+R2-d0).
     """
-    create_bonds()
+    create_bonds(pairs)
     pairs = []
     for i in O.interactions:
         if not isinstance(i.phys, CohFrictPhys):
