@@ -78,6 +78,8 @@ def validate_config(config, schema_path, basedir="."):
         want = {"cylinder": 2, "box": 3, "slab": 3}.get(spec.get("shape"))
         if want and isinstance(dims, list) and len(dims) != want:
             problems.append(f"config key 'packings.{name}.dims': a {spec['shape']} takes {want} dimensions, got {dims}")
+        elif want and isinstance(rr, list) and len(rr) == 2 and rr[0] > 0 and all(d > 0 for d in dims):
+            problems += empty_volume_problems(name, spec["shape"], dims, rr[0])
     for scene in config.get("scenes", []):
         if scene not in config:
             problems.append(f"config key '{scene}' is missing (required because scenes lists it)")
@@ -106,6 +108,21 @@ def validate_config(config, schema_path, basedir="."):
         problems += stability_problems(config, basedir)
     if problems:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(problems))
+
+
+def empty_volume_problems(name, shape, dims, rmin):
+    """A container too small for one sphere of radius rmin (both packers would return no particle)."""
+    if shape == "cylinder":
+        radius, height = dims
+        sizes = {"2 x radius": 2 * radius, "height": height}
+    else:  # a slab's spheres lie in the x-y plane: its depth lz does not bound them
+        sizes = dict(zip(("lx", "ly") if shape == "slab" else ("lx", "ly", "lz"), dims))
+    smallest = min(sizes, key=sizes.get)
+    if 2 * rmin <= sizes[smallest]:
+        return []
+    return [f"config key 'packings.{name}.radius_range': rmin {rmin:g} m gives no particle in this {shape} "
+            f"({smallest} = {sizes[smallest]:g} m); allowed range 0 < 2 rmin <= {smallest}, i.e. rmin <= "
+            f"{sizes[smallest] / 2:g} m"]
 
 
 # ------------------------------------------------------------------------------------------------

@@ -11,6 +11,11 @@ yade:
   threads: 1                      # -j1: on 2 cores one thread per run is fastest; runs go in parallel
   checkpoint_minutes: 0           # save a run's state every N wall-clock minutes and resume from it (0: off; docs/cluster.md)
 
+gengeo:                           # GenGeo, the study's packer (packing/gengeo_packing.py); packings with packer: gengeo
+  python: /usr/bin/python3        # Debian's python3-gengeo 1.4 imports only in the system Python
+  # Appendix B's settings, lengths in the study's mm; a packing's own `gengeo:` block overrides any of them.
+  defaults: {insert_fails: 1000, max_iter: 1000, tolerance: 1.0e-6, bond_tolerance: 1.0e-5, length_unit: 1.0e-3}
+
 resources:                        # per rule; Slurm reads runtime (min) and mem_mb from here
   default: {runtime: 30, mem_mb: 1000}
   packing: {runtime: 60, mem_mb: 2000}
@@ -26,6 +31,7 @@ packings:
   # cylinder is halved (0.1 m x 0.05 m, same height/diameter = 2) and the radii coarsened to
   # 1.2-3.6 mm (ratio 3): about 1,500 particles.
   uniaxial_cylinder:
+    packer: gengeo
     shape: cylinder
     dims: [0.025, 0.1]            # radius, height (m)
     radius_range: [1.2e-3, 3.6e-3]
@@ -33,28 +39,30 @@ packings:
   # Brazilian discs (study Section 4.3): the study's disc (radius 5 mm, thickness 5 mm) with every radius
   # 2.5 x the study's (Rmax 0.5 mm for 0.2 mm), at the study's Rmax/Rmin = 2 to 7.4 (Rmin 0.1, 0.08,
   # 0.06, 0.04, 0.027 mm x 2.5): 960 to 1,558 particles. One packing per Rmin; name = g + 100 Rmax/Rmin.
-  brazilian_g200: {shape: cylinder, dims: [0.005, 0.005], radius_range: [2.5e-4, 5.0e-4], seed: 1}
-  brazilian_g250: {shape: cylinder, dims: [0.005, 0.005], radius_range: [2.0e-4, 5.0e-4], seed: 1}
-  brazilian_g333: {shape: cylinder, dims: [0.005, 0.005], radius_range: [1.5e-4, 5.0e-4], seed: 1}
-  brazilian_g500: {shape: cylinder, dims: [0.005, 0.005], radius_range: [1.0e-4, 5.0e-4], seed: 1}
-  brazilian_g741: {shape: cylinder, dims: [0.005, 0.005], radius_range: [6.75e-5, 5.0e-4], seed: 1}
+  brazilian_g200: {packer: gengeo, shape: cylinder, dims: [0.005, 0.005], radius_range: [2.5e-4, 5.0e-4], seed: 1}
+  brazilian_g250: {packer: gengeo, shape: cylinder, dims: [0.005, 0.005], radius_range: [2.0e-4, 5.0e-4], seed: 1}
+  brazilian_g333: {packer: gengeo, shape: cylinder, dims: [0.005, 0.005], radius_range: [1.5e-4, 5.0e-4], seed: 1}
+  brazilian_g500: {packer: gengeo, shape: cylinder, dims: [0.005, 0.005], radius_range: [1.0e-4, 5.0e-4], seed: 1}
+  brazilian_g741: {packer: gengeo, shape: cylinder, dims: [0.005, 0.005], radius_range: [6.75e-5, 5.0e-4], seed: 1}
   # Glacier calving (Appendix B): planar slabs (one layer of spheres in the mid-plane of the 2 m deep
   # model). The study's radii are 0.2-0.8 m (ice) and 0.067-0.267 m (water); here 0.25-0.5 m and
   # 0.2-0.4 m: about 820 ice and 1,960 water particles. The ice slab is 35 m (main body) + 11 m (the
   # longest overhang) long; shorter overhangs are cut from it.
   calving_ice:
+    packer: gengeo
     shape: slab
     dims: [46.0, 10.0, 2.0]       # lx, ly (height), lz (depth; the spheres sit at z = lz/2)
     radius_range: [0.25, 0.5]
     seed: 1
   calving_water:
+    packer: gengeo
     shape: slab
     dims: [35.0, 20.0, 2.0]       # the tank, 35 m x 20 m x 2 m; settled under gravity by rule calving_settle
     radius_range: [0.2, 0.4]
     seed: 2
   # Uniaxial stretching (Section 4.4): the study's plate at the study's size, 10 mm x 10 mm x 1 mm,
   # radii 0.1-0.3 mm. Radii uniform by number give 1,432 particles (the study's GenGeo plate: 3,576).
-  stretching_plate: {shape: box, dims: [0.01, 0.01, 0.001], radius_range: [1.0e-4, 3.0e-4], seed: 1}
+  stretching_plate: {packer: gengeo, shape: box, dims: [0.01, 0.01, 0.001], radius_range: [1.0e-4, 3.0e-4], seed: 1}
 
 stretching:                       # uniaxial stretching, study Section 4.4, Tables 9-12 (docs/stretching.md)
   packing: stretching_plate

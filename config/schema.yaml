@@ -1,7 +1,7 @@
 $schema: "http://json-schema.org/draft-07/schema#"
 description: Configuration of the brittle-fracture workflow (config/config.yaml and its variants).
 type: object
-required: [results_dir, reference_dir, scenes, yade, resources, packings]
+required: [results_dir, reference_dir, scenes, yade, gengeo, resources, packings]
 additionalProperties: false
 definitions:
   fraction01: {type: number, exclusiveMinimum: 0, maximum: 1}
@@ -59,6 +59,18 @@ definitions:
         maxItems: 2
         description: "[rmin, rmax] in m, 0 < rmin <= rmax"
       seed: {type: integer, minimum: 0}
+      packer: {enum: [gengeo, grown], description: "gengeo (default: the study's insertion packer) or grown (packing/make_packing.py)"}
+      gengeo: {$ref: "#/definitions/gengeo_settings"}
+  gengeo_settings:
+    type: object
+    additionalProperties: false
+    description: GenGeo's packer and bonding settings; lengths in units of length_unit
+    properties:
+      insert_fails: {type: integer, minimum: 1, description: consecutive failed insertions before the packer stops}
+      max_iter: {type: integer, minimum: 1, description: iterations of the sphere fitting}
+      tolerance: {type: number, exclusiveMinimum: 0, description: packing overlap tolerance (length units)}
+      bond_tolerance: {type: number, exclusiveMinimum: 0, description: largest gap of a bonded pair (length units)}
+      length_unit: {type: number, exclusiveMinimum: 0, description: m per GenGeo model unit (1e-3 = the study's mm)}
 properties:
   results_dir: {type: string}
   reference_dir: {type: string}
@@ -74,6 +86,16 @@ properties:
       threads: {type: integer, minimum: 1, maximum: 256}
       checkpoint_minutes: {type: number, minimum: 0, description: "wall-clock minutes between checkpoints, 0 = off"}
     additionalProperties: false
+  gengeo:
+    type: object
+    required: [python, defaults]
+    additionalProperties: false
+    properties:
+      python: {type: string, description: the interpreter that imports gengeo (Debian's python3-gengeo)}
+      defaults:
+        allOf:
+          - {$ref: "#/definitions/gengeo_settings"}
+          - {required: [insert_fails, max_iter, tolerance, bond_tolerance, length_unit]}
   resources:
     type: object
     required: [default]

@@ -1,5 +1,7 @@
 """Dense, isotropic, polydisperse sphere packing generated inside the sample's own boundaries.
 
+The `grown` packer (config `packer: grown`); the default is GenGeo's (packing/gengeo_packing.py).
+
     yade -n -j1 -x packing/make_packing.py --shape cylinder --dims 0.025 0.1 \
          --radius-range 1.2e-3 3.6e-3 --seed 1 --out results/packings/xyz.h5
 
@@ -29,10 +31,12 @@ import os
 import sys
 import time
 
-import h5py
 import numpy as np
 from yade import *  # noqa: F401,F403
 from yade import pack, utils, geom
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))  # packing/ (yade's __file__ is /usr/bin/yade)
+from packing_io import geometry_attrs, write_packing  # noqa: E402
 
 PRESSURE_TARGET = 1e-3     # wall pressure / packing modulus at which the pack carries load (~ overlap / radius)
 GROWTH_PER_CHECK = 1.004   # radius factor per check while the pack is loose
@@ -252,17 +256,15 @@ def main():
     reshrink = overlap_free_factor(centres, radii, pairs)  # snapping may close a gap by a hair
     radii *= reshrink
     attrs = {
+        "packer": "grown",
         "shape": a.shape,
-        "dims": json.dumps(a.dims),
-        "radius_range_requested": json.dumps([rmin, rmax]),
+        "dims": a.dims,
+        "radius_range_requested": [rmin, rmax],
         "particles_target": particles,
-        "particles": len(ids),
         "seed": a.seed,
-        "rmin": float(radii.min()),
-        "rmax": float(radii.max()),
-        "rmean": float(radii.mean()),
-        "solid_fraction": float(np.sum(math.pi * radii ** 2) / volume if planar
-                                else np.sum(4.0 / 3.0 * math.pi * radii ** 3) / volume),
+    }
+    attrs.update(geometry_attrs(a.shape, a.dims, radii))  # count, radii, solid fraction (area fraction for a slab)
+    attrs.update({
         "coordination_number": coordination_jammed,
         "shrink_factor": shrink * reshrink,
         "snapped_to_walls": snapped,
@@ -270,15 +272,8 @@ def main():
         "steps": O.iter,
         "wall_seconds": time.time() - t0,
         "method": "frictionless radius growth inside the final walls from a seeded makeCloud",
-    }
-    tmp = a.out + ".tmp"
-    os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
-    with h5py.File(tmp, "w") as f:
-        f.create_dataset("centres", data=centres)
-        f.create_dataset("radii", data=radii)
-        for k, v in attrs.items():
-            f.attrs[k] = v
-    os.replace(tmp, a.out)
+    })
+    write_packing(a.out, centres, radii, attrs)
     print(json.dumps(attrs), flush=True)
 
 

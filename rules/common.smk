@@ -35,21 +35,77 @@ def study_reference_files(*names):
 
 
 # ------------------------------------------------------------------------------------------------
-# Packings: one file per (shape, dims, radius range, seed), shared by every run on that geometry.
+# Packings: one file per (packer, shape, dims, radius range, seed and the packer's settings), shared by
+# every run on that geometry. GenGeo (packing/gengeo_packing.py, the study's packer, default) also writes
+# its .geo file and the bond list; `grown` is packing/make_packing.py (YADE).
+
+GENGEO_PYTHON = config["gengeo"]["python"]
+
+
+def resolved_packing(spec):
+    """The spec with its packer and, for GenGeo, every setting (config gengeo.defaults under its own)."""
+    spec = dict(spec)
+    spec.setdefault("packer", "gengeo")
+    if spec["packer"] == "gengeo":
+        spec["gengeo"] = {**config["gengeo"]["defaults"], **spec.get("gengeo", {})}
+    else:
+        spec.pop("gengeo", None)
+    return spec
 
 
 def packing_id(spec):
+    """File name of a packing; a grown packing keeps the name it had before GenGeo became the default."""
+    spec = resolved_packing(spec)
     dims = "x".join(f"{d:g}" for d in spec["dims"])
     rmin, rmax = spec["radius_range"]
-    return f"{spec['shape']}_{dims}_r{rmin:g}-{rmax:g}_s{spec['seed']}"
+    name = f"{spec['shape']}_{dims}_r{rmin:g}-{rmax:g}_s{spec['seed']}"
+    if spec["packer"] == "grown":
+        return name
+    g = spec["gengeo"]
+    return (f"gengeo_{name}_f{g['insert_fails']}_i{g['max_iter']}_t{g['tolerance']:g}_b{g['bond_tolerance']:g}"
+            f"_u{g['length_unit']:g}")
 
 
-PACKINGS = {packing_id(spec): spec for spec in config["packings"].values()}
+PACKINGS = {packing_id(spec): resolved_packing(spec) for spec in config["packings"].values()}
 
 
 def packing_file(name):
     """Path of the packing named `name` in config['packings']."""
     return f"{RESULTS}/packings/{packing_id(config['packings'][name])}.h5"
+
+
+def packing_args(wildcards):
+    """Command-line arguments both packers take, of packing `wildcards.packing_id`."""
+    spec = PACKINGS[wildcards.packing_id]
+    return (f"--shape {spec['shape']} --dims {' '.join(str(d) for d in spec['dims'])}"
+            f" --radius-range {' '.join(str(r) for r in spec['radius_range'])} --seed {spec['seed']}")
+
+
+def gengeo_args(wildcards):
+    g = PACKINGS[wildcards.packing_id]["gengeo"]
+    return (f"--insert-fails {g['insert_fails']} --max-iter {g['max_iter']} --tolerance {g['tolerance']}"
+            f" --bond-tolerance {g['bond_tolerance']} --length-unit {g['length_unit']}")
+
+
+def packings_table_outputs():
+    return [f"{RESULTS}/tables/packings.{ext}" for ext in ("csv", "md")]
+
+
+def packing_scene(name):
+    """The scene whose section names packing `name` ('' if none): the table puts the study's count beside it."""
+    uses = {"uniaxial_compression": ["packing"], "stretching": ["packing"], "brazilian": ["packings"],
+            "calving": ["ice_packing", "water_packing"]}
+    for scene, keys in uses.items():
+        for key in keys:
+            named = (config.get(scene) or {}).get(key)
+            if name == named or isinstance(named, list) and name in named:
+                return scene
+    return ""
+
+
+def packings_table_params(wildcards=None):
+    """[config name, scene] of every packing the table lists, in the order of the rule's inputs (JSON)."""
+    return json.dumps([[name, packing_scene(name)] for name in config["packings"]])
 
 
 # ------------------------------------------------------------------------------------------------
@@ -340,7 +396,8 @@ def ladder_base_packings(scene):
 
 
 def ladder_packing_spec(name, scale, seed=None):
-    spec = dict(config["packings"][name])
+    """The packing `name` with every radius times `scale` (and another seed); packer and its settings kept."""
+    spec = resolved_packing(config["packings"][name])
     spec["radius_range"] = [r * scale for r in spec["radius_range"]]
     if seed is not None:
         spec["seed"] = seed
@@ -439,7 +496,7 @@ def audit_outputs():
 
 
 def study_outputs():
-    outputs = []
+    outputs = packings_table_outputs()
     if scene_enabled("uniaxial_compression"):
         outputs += uniaxial_outputs()
     if scene_enabled("calving"):

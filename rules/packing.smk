@@ -1,15 +1,43 @@
-rule packing:
-    # Grown inside the sample's own walls, so compressed faces are flat and fully loaded.
+# Packings, cached under results/packings/ by packing_id (rules/common.smk): the packer's name is part of it.
+
+
+rule packing_gengeo:
+    # GenGeo's insertion packer and bonds, as the study (Appendix B); its own .geo file is kept for ESyS-Particle.
     input:
-        script="packing/make_packing.py",  # a changed packer remakes the packings
+        script="packing/gengeo_packing.py",  # a changed packer remakes the packings
+        shared="packing/packing_io.py",
+    output:
+        packing=f"{RESULTS}/packings/{{packing_id}}.h5",
+        geo=f"{RESULTS}/packings/{{packing_id}}.geo",
+    wildcard_constraints:
+        packing_id="gengeo_[^/]+",
+    params:
+        args=packing_args,
+        gengeo=gengeo_args,
+        python=GENGEO_PYTHON,  # Debian's python3-gengeo imports only in /usr/bin/python3
+    log:
+        f"{RESULTS}/logs/packings/{{packing_id}}.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/packings/{{packing_id}}.tsv"
+    threads: 1
+    resources:
+        **resources_for("packing"),
+    shell:
+        "{params.python} {input.script} {params.args} {params.gengeo} --out {output.packing} --geo {output.geo}"
+        " > {log} 2>&1"
+
+
+rule packing:
+    # Grown inside the sample's own walls (packer: grown), so compressed faces are flat and fully loaded.
+    input:
+        script="packing/make_packing.py",
+        shared="packing/packing_io.py",
     output:
         packing=f"{RESULTS}/packings/{{packing_id}}.h5",
     wildcard_constraints:
-        packing_id="[^/]+",
+        packing_id="(cylinder|box|slab)_[^/]+",
     params:
-        spec=lambda wildcards: PACKINGS[wildcards.packing_id],
-        dims=lambda wildcards: " ".join(str(d) for d in PACKINGS[wildcards.packing_id]["dims"]),
-        radius_range=lambda wildcards: " ".join(str(r) for r in PACKINGS[wildcards.packing_id]["radius_range"]),
+        args=packing_args,
         yade=YADE,
     log:
         f"{RESULTS}/logs/packings/{{packing_id}}.log",
@@ -19,5 +47,26 @@ rule packing:
     resources:
         **resources_for("packing"),
     shell:
-        "{params.yade} -n -j{threads} -x {input.script} --shape {params.spec[shape]} --dims {params.dims}"
-        " --radius-range {params.radius_range} --seed {params.spec[seed]} --out {output.packing} > {log} 2>&1"
+        "{params.yade} -n -j{threads} -x {input.script} {params.args} --out {output.packing} > {log} 2>&1"
+
+
+rule packings_table:
+    # Every packing of the config: packer, counts, bonds, solid fraction, radius quantiles, time, the study's count.
+    input:
+        packings=[packing_file(name) for name in config["packings"]],
+        code=["analysis/packings_table.py", "analysis/tables.py"],
+    output:
+        table=f"{RESULTS}/tables/packings.csv",
+        table_md=f"{RESULTS}/tables/packings.md",
+    params:
+        python=PYTHON,
+        names=packings_table_params,
+    log:
+        f"{RESULTS}/logs/packings_table.log",
+    benchmark:
+        f"{RESULTS}/benchmarks/packings_table.tsv"
+    resources:
+        **resources_for("tables"),
+    shell:
+        "{params.python} -m analysis.packings_table --packings {input.packings} --names {params.names:q}"
+        " --csv {output.table} --md {output.table_md} > {log} 2>&1"

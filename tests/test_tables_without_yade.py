@@ -47,7 +47,7 @@ def test_tables_and_report_without_yade(smoke_results, tmp_path, monkeypatch):
     ran = [line.split()[-1].rstrip(":") for line in proc.stdout.splitlines()
            if line.startswith(("rule ", "localrule "))]
     assert ran, proc.stdout[-3000:]
-    simulations = [r for r in ran if r == "packing" or r.endswith(("_run", "_settle"))]
+    simulations = [r for r in ran if r in ("packing", "packing_gengeo") or r.endswith(("_run", "_settle"))]
     assert not simulations, f"`snakemake tables` ran simulations: {simulations}\n{proc.stdout[-3000:]}"
     assert "Nothing to be done" not in proc.stdout
 
