@@ -26,7 +26,8 @@ STUDY_COUNTS = {
                                           "not this one"),
     "brazilian": ("from about 5e4 up to almost 2e6", "the study's discs over its Rmin range (Section 4.3), "
                                                       "at other radii than these"),
-    "calving": ("", "no count given; Appendix B fills 3-D blocks 2 m deep, here one planar layer"),
+    "calving": ("", "no count given; Appendix B fills 3-D blocks 2 m deep, here one planar layer "
+                    "(solid fraction: an area fraction)"),
 }
 COLUMNS = ["name", "packer", "shape", "dims_m", "particles", "bonds", "bonds_per_particle", "solid_fraction",
            *QUANTILES, "packing_seconds", "study_particles", "notes"]

@@ -27,42 +27,52 @@ resources:                        # per rule; Slurm reads runtime (min) and mem_
   stretching_run: {runtime: 20, mem_mb: 1000}
 
 packings:
+  # Every packing is GenGeo's (packer: gengeo, settings gengeo.defaults unless a packing's `gengeo:` says
+  # otherwise); counts, bonds and times: results/tables/packings.csv. Counts below: seed 1 (water: 2),
+  # measured with packing/gengeo_packing.py on the shared 2-core machine (load 4-5, so times are pessimistic).
   # The study's cylinder is 0.2 m x 0.1 m with radii 0.3-3 mm (~100k particles). At laptop scale the
-  # cylinder is halved (0.1 m x 0.05 m, same height/diameter = 2) and the radii coarsened to
-  # 1.2-3.6 mm (ratio 3): about 1,500 particles.
+  # cylinder is halved (0.1 m x 0.05 m, same height/diameter = 2) and the radii coarsened (ratio 3).
   uniaxial_cylinder:
     packer: gengeo
     shape: cylinder
     dims: [0.025, 0.1]            # radius, height (m)
-    radius_range: [1.2e-3, 3.6e-3]
+    radius_range: [1.6e-3, 4.8e-3]  # GenGeo: 1,673 particles, 4,752 bonds, 2.3 s (1.2-3.6 mm: 4,110, too many for 39 sets)
     seed: 1
   # Brazilian discs (study Section 4.3): the study's disc (radius 5 mm, thickness 5 mm) with every radius
   # 2.5 x the study's (Rmax 0.5 mm for 0.2 mm), at the study's Rmax/Rmin = 2 to 7.4 (Rmin 0.1, 0.08,
-  # 0.06, 0.04, 0.027 mm x 2.5): 960 to 1,558 particles. One packing per Rmin; name = g + 100 Rmax/Rmin.
-  brazilian_g200: {packer: gengeo, shape: cylinder, dims: [0.005, 0.005], radius_range: [2.5e-4, 5.0e-4], seed: 1}
-  brazilian_g250: {packer: gengeo, shape: cylinder, dims: [0.005, 0.005], radius_range: [2.0e-4, 5.0e-4], seed: 1}
-  brazilian_g333: {packer: gengeo, shape: cylinder, dims: [0.005, 0.005], radius_range: [1.5e-4, 5.0e-4], seed: 1}
-  brazilian_g500: {packer: gengeo, shape: cylinder, dims: [0.005, 0.005], radius_range: [1.0e-4, 5.0e-4], seed: 1}
-  brazilian_g741: {packer: gengeo, shape: cylinder, dims: [0.005, 0.005], radius_range: [6.75e-5, 5.0e-4], seed: 1}
-  # Glacier calving (Appendix B): planar slabs (one layer of spheres in the mid-plane of the 2 m deep
-  # model). The study's radii are 0.2-0.8 m (ice) and 0.067-0.267 m (water); here 0.25-0.5 m and
-  # 0.2-0.4 m: about 820 ice and 1,960 water particles. The ice slab is 35 m (main body) + 11 m (the
-  # longest overhang) long; shorter overhangs are cut from it.
+  # 0.06, 0.04, 0.027 mm x 2.5). One packing per Rmin; name = g + 100 Rmax/Rmin.
+  brazilian_g200: {packer: gengeo, shape: cylinder, dims: [0.005, 0.005], radius_range: [2.5e-4, 5.0e-4], seed: 1}   # 1,444 particles, 3,330 bonds, 4.7 s
+  brazilian_g250: {packer: gengeo, shape: cylinder, dims: [0.005, 0.005], radius_range: [2.0e-4, 5.0e-4], seed: 1}   # 2,154, 5,692 bonds, 7.4 s
+  brazilian_g333: {packer: gengeo, shape: cylinder, dims: [0.005, 0.005], radius_range: [1.5e-4, 5.0e-4], seed: 1}   # 3,513, 10,502 bonds, 11 s
+  brazilian_g500: {packer: gengeo, shape: cylinder, dims: [0.005, 0.005], radius_range: [1.0e-4, 5.0e-4], seed: 1}   # 7,128, 23,609 bonds, 35 s
+  brazilian_g741: {packer: gengeo, shape: cylinder, dims: [0.005, 0.005], radius_range: [6.75e-5, 5.0e-4], seed: 1}  # 12,601, 43,303 bonds, 93 s
+  # Glacier calving (Appendix B): planar slabs, one layer of discs (GenGeo's 2-D packer) in the mid-plane
+  # of the 2 m deep model; Appendix B fills 3-D blocks 2 m deep instead. The study's radii are 0.2-0.8 m
+  # (ice) and 0.067-0.267 m (water); here 0.25-0.5 m and 0.2-0.4 m. The ice slab is 35 m (main body) +
+  # 11 m (the longest overhang) long; shorter overhangs are cut from it.
   calving_ice:
     packer: gengeo
     shape: slab
     dims: [46.0, 10.0, 2.0]       # lx, ly (height), lz (depth; the spheres sit at z = lz/2)
-    radius_range: [0.25, 0.5]
+    radius_range: [0.25, 0.5]     # GenGeo 2-D: 930 particles, 1,221 bonds, 0.7 s (grown: ~820)
     seed: 1
   calving_water:
     packer: gengeo
     shape: slab
     dims: [35.0, 20.0, 2.0]       # the tank, 35 m x 20 m x 2 m; settled under gravity by rule calving_settle
-    radius_range: [0.2, 0.4]
+    radius_range: [0.2, 0.4]      # GenGeo 2-D: 2,335 particles, 1.1 s (grown: ~1,960); its bonds are not used
     seed: 2
   # Uniaxial stretching (Section 4.4): the study's plate at the study's size, 10 mm x 10 mm x 1 mm,
-  # radii 0.1-0.3 mm. Radii uniform by number give 1,432 particles (the study's GenGeo plate: 3,576).
-  stretching_plate: {packer: gengeo, shape: box, dims: [0.01, 0.01, 0.001], radius_range: [1.0e-4, 3.0e-4], seed: 1}
+  # radii 0.1-0.3 mm, 3,576 particles in the study. GenGeo's count grows with insert_fails: 1,000: 2,924
+  # (7 s); 10,000: 3,369 (45 s); 30,000: 3,420 (96 s; seed 2: 3,431); 50,000: 3,479 (160 s); 100,000: 3,539
+  # (444 s). max_iter 100 instead of 1,000 leaves gaps above the bond tolerance (30,000: 1.6 bonds per particle).
+  stretching_plate:
+    packer: gengeo
+    shape: box
+    dims: [0.01, 0.01, 0.001]
+    radius_range: [1.0e-4, 3.0e-4]
+    seed: 1
+    gengeo: {insert_fails: 50000} # 3,479 particles (2.7 % below the study's 3,576), 9,349 bonds, 160 s
 
 stretching:                       # uniaxial stretching, study Section 4.4, Tables 9-12 (docs/stretching.md)
   packing: stretching_plate

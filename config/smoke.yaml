@@ -7,18 +7,20 @@ packings:
     packer: gengeo
     shape: cylinder
     dims: [0.01, 0.04]
-    radius_range: [1.0e-3, 2.0e-3]
+    radius_range: [1.0e-3, 2.0e-3]  # GenGeo: 700 particles, 1,575 bonds, 0.7 s
     seed: 7
   # Brazilian: two tiny discs (radius 2.5 mm, thickness 2.5 mm; Rmax 0.5 mm as in config.yaml) at
-  # Rmax/Rmin = 2 and 3.33: 120 and 159 particles, a few CPU seconds each.
+  # Rmax/Rmin = 2 and 3.33: GenGeo 150 and 424 particles (328 and 1,193 bonds), under 2 s each.
   brazilian_g200: {packer: gengeo, shape: cylinder, dims: [0.0025, 0.0025], radius_range: [2.5e-4, 5.0e-4], seed: 1}
   brazilian_g333: {packer: gengeo, shape: cylinder, dims: [0.0025, 0.0025], radius_range: [1.5e-4, 5.0e-4], seed: 1}
   # Calving: the default scene scaled by 1/5 (ice 9.2 m x 2 m, tank 7 m x 4 m), radii 0.1-0.2 m:
-  # about 200 ice and 310 water particles.
+  # GenGeo 2-D: 242 ice and 373 water particles, under 0.2 s each.
   calving_ice: {packer: gengeo, shape: slab, dims: [9.2, 2.0, 2.0], radius_range: [0.1, 0.2], seed: 1}
   calving_water: {packer: gengeo, shape: slab, dims: [7.0, 4.0, 2.0], radius_range: [0.1, 0.2], seed: 2}
-  # Stretching: a 4 mm x 4 mm x 1 mm plate of 0.15-0.3 mm spheres (about 180 particles).
-  stretching_plate: {packer: gengeo, shape: box, dims: [0.004, 0.004, 0.001], radius_range: [1.5e-4, 3.0e-4], seed: 1}
+  # Stretching: a 4 mm x 4 mm x 1 mm plate of 0.15-0.3 mm spheres: GenGeo 248 particles, 514 bonds, 0.7 s
+  # (insert_fails back to Appendix B's 1,000: config.yaml's plate setting is for the study's plate).
+  stretching_plate: {packer: gengeo, shape: box, dims: [0.004, 0.004, 0.001], radius_range: [1.5e-4, 3.0e-4], seed: 1,
+                     gengeo: {insert_fails: 1000}}
 
 brazilian:                        # only what differs from config.yaml
   packings: [brazilian_g200, brazilian_g333]

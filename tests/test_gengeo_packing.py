@@ -151,3 +151,12 @@ def test_cylinder_radius_bounds_rmin():
     config["packings"]["uniaxial_cylinder"]["radius_range"] = [2.5e-3, 3e-3]
     message = error_of(config)
     assert "packings.uniaxial_cylinder.radius_range" in message and "2 x radius = 0.004 m" in message
+
+
+def test_ladder_rescales_gengeo_packings():
+    """rules/common.smk ladder_packing_spec: radii scaled, packer and GenGeo settings kept, in the packing's name."""
+    from conftest import snakemake
+
+    proc = snakemake("-n", "ladder", "--configfile", "config/smoke.yaml", "--config", "results_dir=/tmp/no_such_results")
+    assert "packing_id=gengeo_cylinder_0.01x0.04_r0.00125-0.0025_s7_f1000_i1000_t1e-06_b1e-05_u0.001" in proc.stdout
+    assert "packing_id=gengeo_cylinder_0.01x0.04_r0.0009-0.0018_s7_f1000" in proc.stdout
