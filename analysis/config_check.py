@@ -252,6 +252,28 @@ def stability_problems(config, basedir="."):
     return problems
 
 
+def radius_ratio_problems(config, basedir="."):
+    """Cross-key rules of the radius-ratio runs: packings that exist and are cylinders, sets that exist.
+
+    Checked only when a radius-ratio job is requested (rules/common.smk, radius_ratio_run_params): a study
+    on one's own parameter sets must not fail on this section's defaults."""
+    spec = config.get("radius_ratio") or {}
+    problems = []
+    packings = config.get("packings") or {}
+    for k, name in enumerate(spec.get("packings", [])):
+        if name not in packings:
+            problems.append(f"config key 'radius_ratio.packings[{k}]': {name!r} is not one of the packings {sorted(packings)}")
+        elif packings[name]["shape"] != "cylinder":
+            problems.append(f"config key 'radius_ratio.packings[{k}]': {name!r} is a {packings[name]['shape']}, "
+                            "not a cylinder")
+    sets = load_parameter_sets(dict(config["uniaxial_compression"], sets="all"), basedir).index
+    unknown = [s for s in spec.get("sets", []) if s not in sets]
+    if unknown:
+        problems.append(f"config key 'radius_ratio.sets': {unknown} are not set_id values of "
+                        f"uniaxial_compression.parameter_sets; set them to some of {list(sets)}")
+    return problems
+
+
 def ladder_runs(config, scene, basedir="."):
     """The base runs a ladder scene may name: what the scene's own section defines."""
     section = config[scene]

@@ -73,6 +73,10 @@ packings:
     radius_range: [1.0e-4, 3.0e-4]
     seed: 1
     gengeo: {insert_fails: 50000} # 3,479 particles (2.7 % below the study's 3,576), 9,349 bonds, 160 s
+  # The radius-ratio question (section radius_ratio): the default cylinder at Rmax 7.5 mm and Rmax/Rmin 3, 5, 10.
+  uniaxial_ratio3: {packer: gengeo, shape: cylinder, dims: [0.025, 0.1], radius_range: [2.5e-3, 7.5e-3], seed: 1}
+  uniaxial_ratio5: {packer: gengeo, shape: cylinder, dims: [0.025, 0.1], radius_range: [1.5e-3, 7.5e-3], seed: 1}
+  uniaxial_ratio10: {packer: gengeo, shape: cylinder, dims: [0.025, 0.1], radius_range: [7.5e-4, 7.5e-3], seed: 1}
 
 stretching:                       # uniaxial stretching, study Section 4.4, Tables 9-12 (docs/stretching.md)
   packing: stretching_plate
@@ -236,6 +240,14 @@ ladder:
   # calving is loaded by gravity: no rate axis. R1's peak comes at the impact: 1 s after it is enough.
   # No seed rungs: each would need its own water settling (about a minute) besides the run.
   calving: {run: h5_L10, radius_scales: [1.3, 1.0, 0.8], dt_fractions: [0.25, 0.5, 0.9], rate_factors: [1.0], overrides: {after_impact_s: 1.0}}
+
+radius_ratio:
+  # The radius-ratio question (issue 11; `snakemake radius_ratio`, not in the default target): macro/micro E
+  # and macro nu of three sets (one brittle at C/E 1e-3, one at 1e-4, one with tan(phi) = 0) on GenGeo
+  # cylinders of the default size at Rmax/Rmin 3, 5 and 10 (the study's 0.3-3.0 mm), Rmax 7.5 mm in each;
+  # the default cylinder (ratio 3, 1.6-4.8 mm) is the resolution check of ratio 3.
+  packings: [uniaxial_ratio3, uniaxial_cylinder, uniaxial_ratio5, uniaxial_ratio10]
+  sets: [d2260_t07, d2260_t13, d940_t11]
 
 stability:
   # Numerical-stability sweep (issue 6; rules/stability.smk, docs/stability.md): short runs of the compression

@@ -370,6 +370,15 @@ properties:
       brazilian: {$ref: "#/definitions/ladder_scene"}
       stretching: {$ref: "#/definitions/ladder_scene"}
       calving: {$ref: "#/definitions/ladder_scene"}
+  radius_ratio:
+    # Compression sets on GenGeo cylinders of several Rmax/Rmin (rules/radius_ratio.smk; `snakemake radius_ratio`).
+    # Names are checked against `packings` and the parameter sets when its target is requested.
+    type: object
+    additionalProperties: false
+    required: [packings, sets]
+    properties:
+      packings: {type: array, items: {type: string}, minItems: 1, uniqueItems: true, description: names in packings}
+      sets: {type: array, items: {type: string}, minItems: 1, uniqueItems: true, description: set_id values}
   stability:
     # Numerical-stability sweep (rules/stability.smk, docs/stability.md): short compression runs per case
     # at each dt factor. Parameter ranges of base and cases: definitions.params below.

@@ -589,6 +589,11 @@ def radius_ratio_of(name):
 def radius_ratio_run_params(wildcards):
     """The compression set's own run parameters, on the packing of one radius ratio (JSON)."""
     from types import SimpleNamespace
+    from analysis.config_check import ConfigError, radius_ratio_problems
+
+    problems = radius_ratio_problems(config, workflow.basedir)
+    if problems:
+        raise ConfigError("invalid configuration for `snakemake radius_ratio`:\n  " + "\n  ".join(problems))
 
     params = json.loads(uniaxial_run_params(SimpleNamespace(set_id=wildcards.set_id)))
     params.update({"packing": wildcards.packing, "radius_ratio": radius_ratio_of(wildcards.packing),
