@@ -60,8 +60,11 @@ def _message(error):
     return f"config key '{key}': {error.message}"
 
 
-def validate_config(config, schema_path, basedir="."):
-    """Raise ConfigError listing every problem; checks the schema, then cross-key rules."""
+def validate_config(config, schema_path, basedir=".", ladder=True):
+    """Raise ConfigError listing every problem; checks the schema, then cross-key rules.
+
+    ladder=False leaves out the ladder's cross-key rules (its base runs name runs of the user's data):
+    the workflow checks those only when a ladder job is requested (rules/common.smk, ladder_checked)."""
     with open(schema_path) as f:
         schema = yaml.safe_load(f)
     validator = jsonschema.Draft7Validator(schema)
@@ -100,7 +103,7 @@ def validate_config(config, schema_path, basedir="."):
             load_parameter_sets(config["uniaxial_compression"], basedir)
         except ConfigError as e:
             problems.append(str(e))
-    if not problems:
+    if not problems and ladder:
         problems += ladder_problems(config, basedir)
     if not problems:
         problems += stability_problems(config, basedir)
@@ -265,7 +268,8 @@ def ladder_problems(config, basedir="."):
             continue
         runs = ladder_runs(config, scene, basedir)
         if spec["run"] not in runs:
-            problems.append(f"config key '{key}.run': {spec['run']!r} is not one of the scene's runs {runs}")
+            problems.append(f"config key '{key}.run': {spec['run']!r} is not one of the scene's runs; "
+                            f"set it to one of {runs}")
         for axis, default in (("radius_scales", 1.0), ("dt_fractions", config[scene]["dt_fraction"]),
                               ("rate_factors", 1.0)):
             if not any(abs(v - default) < 1e-12 for v in spec[axis]):

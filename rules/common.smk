@@ -10,7 +10,9 @@ import pandas as pd
 sys.path.insert(0, workflow.basedir)
 from analysis.config_check import validate_config, load_parameter_sets  # noqa: E402
 
-validate_config(config, os.path.join(workflow.basedir, "config", "schema.yaml"), workflow.basedir)
+# The ladder's cross-key rules (its base runs name runs of the user's data) are checked only when a ladder
+# job is requested (ladder_checked below): a study on one's own sets must not fail on the ladder's defaults.
+validate_config(config, os.path.join(workflow.basedir, "config", "schema.yaml"), workflow.basedir, ladder=False)
 
 RESULTS = config["results_dir"]
 # The executable as an absolute path where it is installed (provenance; a bare "yade" would also read as a
@@ -297,6 +299,21 @@ LADDER_PACKING_KEYS = {"uniaxial_compression": ["packing"], "brazilian": None, "
                        "calving": ["ice_packing", "water_packing"]}
 
 
+_LADDER_PROBLEMS = []
+
+
+def ladder_checked():
+    """Raise ConfigError if the ladder's config does not fit the scenes' runs (called by every ladder job)."""
+    from analysis.config_check import ConfigError, ladder_problems
+
+    if not _LADDER_PROBLEMS:
+        _LADDER_PROBLEMS.append(ladder_problems(config, workflow.basedir))
+    if _LADDER_PROBLEMS[0]:
+        raise ConfigError("invalid configuration for the ladder (`snakemake ladder`):\n  "
+                          + "\n  ".join(_LADDER_PROBLEMS[0]))
+    return []
+
+
 def ladder_rung_id(scale, dt_fraction, rate, seed=None):
     rung = f"r{scale:g}_dt{dt_fraction:g}_v{rate:g}"
     return rung if seed is None else f"{rung}_s{seed}"
@@ -349,6 +366,8 @@ def ladder_packing_spec(name, scale, seed=None):
 
 for _scene in LADDER_SCENES:  # the rungs' packings join PACKINGS, so rule `packing` makes them
     for _name in ladder_base_packings(_scene):
+        if _name not in config["packings"]:
+            continue  # a base run that is no packing: ladder_checked() says so if a ladder job is requested
         for _scale, _, _, _seed in ladder_rungs(_scene).values():
             _spec = ladder_packing_spec(_name, _scale, _seed)
             PACKINGS[packing_id(_spec)] = _spec
@@ -357,6 +376,7 @@ for _scene in LADDER_SCENES:  # the rungs' packings join PACKINGS, so rule `pack
 def ladder_packing_file(scene, which=0):
     """Input function: the packing of a rung (`which` indexes ladder_base_packings)."""
     def packing(wildcards):
+        ladder_checked()
         scale, _, _, seed = ladder_rungs(scene)[wildcards.rung]
         spec = ladder_packing_spec(ladder_base_packings(scene)[which], scale, seed)
         return f"{RESULTS}/packings/{packing_id(spec)}.h5"
@@ -377,6 +397,7 @@ def ladder_run_params(scene):
 
     base_run = LADDER[scene]["run"]
     def params(wildcards):
+        ladder_checked()
         scale, dt_fraction, rate, seed = ladder_rungs(scene)[wildcards.rung]
         if scene == "uniaxial_compression":
             p = json.loads(uniaxial_run_params(SimpleNamespace(set_id=base_run)))

@@ -89,6 +89,7 @@ use rule calving_run as ladder_calving with:
 rule error_vs_runtime:
     # Key outputs of every rung against the finest rung, wall time and memory from the benchmark files.
     input:
+        checked=lambda wildcards: ladder_checked(),  # the ladder's config, checked only when it is requested
         records=[ladder_records(scene) for scene in LADDER_SCENES],
         code="analysis/error_vs_runtime.py",
     output:
