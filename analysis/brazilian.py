@@ -22,6 +22,18 @@ from analysis.records import read_record
 ELASTIC_CHECK = 0.25      # "small displacement": d = 0.25 d_c
 NUCLEATION_SHARE = 0.01   # the first 1 % of broken bonds
 BAND = 0.25               # the loading-plane band |x| < BAND R (the main crack of Fig. 17)
+# The study's discs (Table 8, read in MPa as config brazilian.units): a run is a study twin if it has this
+# material and one of the study's Rmax/Rmin (Fig. 18: Rmin 0.1, 0.08, 0.06, 0.04, 0.027 mm at Rmax 0.2 mm).
+STUDY_MATERIAL = {"young_Pa": 1.0e11, "cohesion_Pa": 1.0e9, "poisson": 0.25, "tan_angle": 1.0}
+STUDY_RMAX_OVER_RMIN = (2.0, 2.5, 0.2 / 0.06, 5.0, 0.2 / 0.027)
+NO_STUDY = "no study value"
+
+
+def study_twin(params):
+    """Whether a run is one of the study's discs (its material and one of its Rmax/Rmin), else a disc of one's own."""
+    rmin, rmax = params["radius_range"]
+    same = all(abs(params.get(k, float("nan")) - v) <= 1e-9 * abs(v) for k, v in STUDY_MATERIAL.items())
+    return same and any(abs(rmax / rmin / g - 1) < 0.01 for g in STUDY_RMAX_OVER_RMIN)
 
 
 def tensile_strength(load, diameter, thickness):
@@ -102,12 +114,13 @@ def analyse(path):
     gamma = before.Gamma.values
     drawdown = float(np.max(np.maximum.accumulate(gamma) - gamma)) if len(gamma) else np.nan
     in_band = float(np.mean(np.abs(breaks[:, 2]) < BAND * diameter / 2)) if len(breaks) else np.nan
+    twin = study_twin(p)
     row = {
         "run_id": p["run_id"],
         "rmax_over_rmin": rmax / rmin,
         "rmin_m": rmin,
         "rmax_m": rmax,
-        "study_rmin_m": rmin * p["study_rmax"] / rmax,
+        "study_rmin_m": rmin * p["study_rmax"] / rmax if twin else np.nan,
         "particles": int(a["particles"]),
         "bonds_initial": int(a["bonds_initial"]),
         "bonds_per_particle": 2.0 * a["bonds_initial"] / a["particles"],
@@ -140,6 +153,8 @@ def analyse(path):
         "wall_seconds": float(a["wall_seconds"]),
         "status": a["status"],
         "stop_reason": a["stop_reason"],
+        "verdict": "study disc (Table 8 material; the study prints no per-disc numbers: see the claims)"
+        if twin else NO_STUDY,
     }
     row.update(nucleation(breaks, diameter / 2))
     row["series"] = s
@@ -170,7 +185,14 @@ EXPONENT = ((1.8, 2.2), (1.5, 2.5))
 BAND_SHARE = 0.5                # share of broken bonds in the loading-plane band for a central crack
 
 
-def _linear_verdict(slope, r2):
+def _few(n):
+    """Verdict of a claim across discs when there are too few stable runs (one disc: a material of one's own)."""
+    return "not applicable (one disc)" if n == 1 else "not testable here"
+
+
+def _linear_verdict(slope, r2, n=3):
+    if n < 2:
+        return _few(n)
     if not np.isfinite(r2):
         return "not testable here"
     if slope > 0 and r2 >= LINEAR_R2[0]:
@@ -198,7 +220,7 @@ def claims(rows, figures):
         "study": "'almost perfectly linear' (Fig. 23; no numbers printed)",
         "ours": f"Pmax = {slope:.4g} N m x (1/Rmin) + {intercept:.4g} N, R^2 = {r2:.4f} ({n} runs, "
                 f"Rmax/Rmin {g.min():.3g}-{g.max():.3g})" if n else "no stable run",
-        "verdict": _linear_verdict(slope, r2) if n else "not testable here",
+        "verdict": _linear_verdict(slope, r2, n),
         "note": f"figure {fig23}; reproduced if slope > 0 and R^2 >= {LINEAR_R2[0]}, partly if R^2 >= {LINEAR_R2[1]}",
     })
     ratio = pmax[-1] / pmax[0] if n >= 2 else np.nan
@@ -207,12 +229,15 @@ def claims(rows, figures):
         "study": "'strongly depend', 'significant mechanical strengthening' (no numbers printed)",
         "ours": f"Pmax(Rmax/Rmin={g[-1]:.3g}) / Pmax(Rmax/Rmin={g[0]:.3g}) = {ratio:.3f}; relative spread "
                 f"{relative_spread(pmax):.3f}" if n >= 2 else "fewer than 2 stable runs",
-        "verdict": ("not testable here" if not np.isfinite(ratio) else "reproduced" if ratio >= STRONG_PMAX[0]
+        "verdict": (_few(n) if n < 2 else "not testable here" if not np.isfinite(ratio)
+                    else "reproduced" if ratio >= STRONG_PMAX[0]
                     else "partly reproduced" if ratio >= STRONG_PMAX[1] else "not reproduced"),
         "note": f"figure {fig19}; reproduced if the ratio >= {STRONG_PMAX[0]}, partly if >= {STRONG_PMAX[1]}",
     })
     spread_dc, spread_p = (relative_spread(d_c), relative_spread(pmax)) if n >= 2 else (np.nan, np.nan)
-    if not np.isfinite(spread_dc):
+    if n < 2:
+        verdict = _few(n)
+    elif not np.isfinite(spread_dc):
         verdict = "not testable here"
     elif spread_dc <= WEAK_DC and spread_dc < spread_p:
         verdict = "reproduced"
@@ -236,7 +261,7 @@ def claims(rows, figures):
         "study": "'a quite similar behaviour' to Pmax's almost perfect linearity (no numbers printed)",
         "ours": f"Epot(d_c) = {slope:.4g} J x Rmax/Rmin + {intercept:.4g} J, R^2 = {r2:.4f} ({n} runs)"
                 if n else "no stable run",
-        "verdict": _linear_verdict(slope, r2) if n else "not testable here",
+        "verdict": _linear_verdict(slope, r2, n),
         "note": f"figure {fig23}; Epot = bonds + particle contacts + plate contacts; thresholds as for Pmax",
     })
     worst = max((r["elastic_gamma_over_W"] for r in ok), default=np.nan)

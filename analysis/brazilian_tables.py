@@ -33,11 +33,13 @@ SCALING_COLUMNS = [
     "bonds_broken_at_dc", "bonds_broken_final", "load_final_over_Pmax", "load_imbalance_at_dc",
     "gamma_dc_over_W", "nucleation_bonds", "nucleation_r_over_R", "nucleation_absy_over_R",
     "nucleation_absx_over_R", "nucleation_site", "breaks_in_band", "dt_s", "dt_limited_by", "steps",
-    "wall_seconds", "status", "stop_reason",
+    "wall_seconds", "status", "stop_reason", "verdict",
 ]
 
 
 def label(r):
+    if not np.isfinite(r["study_rmin_m"]):  # a disc of one's own: no study twin
+        return f"{r['run_id']}, Rmax/Rmin {r['rmax_over_rmin']:.3g}"
     return f"Rmax/Rmin {r['rmax_over_rmin']:.3g} (study Rmin {r['study_rmin_m'] * MM:.3g} mm)"
 
 

@@ -6,6 +6,11 @@
 Writes uniaxial_micro_macro.{csv,md}, uniaxial_energy_shares.{csv,md}, uniaxial_claims.csv and the
 figures uniaxial_stress_strain_{940,2260}.png, uniaxial_energy_shares.png,
 uniaxial_micro_vs_macro_young.png. Unstable runs are listed but never enter a fit or a claim.
+
+Any parameter sets tabulate, not only the study's (README "Your own material"): a set without a study twin
+(its set_id is not one of Tables 2 and 4) gets empty study columns and the verdict "no study value"; the
+energy shares are written for the sets that broke, with a line "no set broke" when none did; a claim that
+needs data the runs do not have says "not applicable (why)".
 """
 import os
 
@@ -21,6 +26,10 @@ from analysis.records import read_record  # noqa: E402
 from analysis.tables import claims_frame, save_figure, table_parser, write_table  # noqa: E402
 
 MPA, GPA = 1e6, 1e9
+NO_STUDY = "no study value"
+ENERGY_KINDS = ("bending", "normal", "shear", "twisting", "kinetic_linear", "kinetic_rotational")
+ENERGY_COLUMNS = (["set_id", "broke", "study_broke", "cohesion_MPa"]
+                  + [f"{p}{k}_pct" for k in ENERGY_KINDS for p in ("", "study_")] + ["verdict"])
 
 
 def study_tables(reference):
@@ -36,10 +45,36 @@ def study_tables(reference):
     return macro.set_index("set_id"), potential.set_index("set_id"), kinetic.set_index("set_id")
 
 
+def outcome_verdict(ours, study):
+    """Per-set verdict of micro_macro: did the set break (or not) as in the study?"""
+    if study is None:
+        return NO_STUDY
+    if ours == "unstable":
+        return "unstable here"
+    return "same outcome as the study" if bool(ours) == bool(study) else "outcome differs from the study"
+
+
+def study_twin(r, macro_ref):
+    """The study's row of Tables 2/4 for a run of the same set_id and the same micro parameters, else None.
+
+    The study's values are read as the project does (micro E and cohesion in MPa, README): a row of one's
+    own that reuses a study set_id with other parameters is no twin."""
+    if r["set_id"] not in macro_ref.index:
+        return None
+    ref = macro_ref.loc[r["set_id"]]
+    pairs = ((r["density"], ref.density_kg_m3), (r["micro_young_Pa"], ref.micro_young_MPa * MPA),
+             (r["micro_poisson"], ref.micro_poisson), (r["cohesion_Pa"], ref.micro_cohesion * MPA),
+             (r["tan_angle"], ref.micro_tan_friction))
+    return ref if all(abs(a - b) <= 1e-9 * max(abs(b), 1e-300) for a, b in pairs) else None
+
+
 def micro_macro_table(results, macro_ref, broke_ref):
+    """One row per set; the study's columns stay empty for a set that is not one of its Tables 2 and 4."""
     rows = []
     for r in results:
-        ref = macro_ref.loc[r["set_id"]] if r["set_id"] in macro_ref.index else None
+        ref = study_twin(r, macro_ref)
+        broke = r["broke"] if r["status"] == "ok" else "unstable"
+        study_broke = (r["set_id"] in broke_ref) if ref is not None else None
         stable = r["status"] == "ok"
         ours_e = r.get("macro_young_Pa", np.nan) / GPA if stable else np.nan
         ours_nu = r.get("macro_poisson", np.nan) if stable else np.nan
@@ -61,8 +96,9 @@ def micro_macro_table(results, macro_ref, broke_ref):
             "fit_r2": r.get("macro_young_fit_r2", np.nan),
             "peak_stress_MPa": r.get("peak_stress_Pa", np.nan) / MPA if stable else np.nan,
             "strain_at_peak": r.get("strain_at_peak", np.nan) if stable else np.nan,
-            "broke": r["broke"] if stable else "unstable",
-            "study_broke": r["set_id"] in broke_ref,
+            "broke": broke,
+            "study_broke": study_broke,
+            "verdict": outcome_verdict(broke, study_broke),
             "status": r["status"],
             "stop_reason": r["stop_reason"],
             "particles": r["particles"],
@@ -77,25 +113,46 @@ def micro_macro_table(results, macro_ref, broke_ref):
     return pd.DataFrame(rows)
 
 
-def energy_table(results, potential_ref, kinetic_ref):
-    """Shares for the samples that broke here or in the study, ours beside the study's."""
+def energy_verdict(row, in_study, ours):
+    """Per-row verdict: the ranking of the four potential-energy shares, ours against the study's."""
+    if not in_study:
+        return NO_STUDY if row["study_broke"] is None else f"{NO_STUDY} (the study's set did not break)"
+    if not ours:
+        return "did not break here"
+    kinds = ("normal", "shear", "bending", "twisting")
+    if any(not np.isfinite(row[f"study_{k}_pct"]) for k in kinds):
+        return NO_STUDY
+    rank = lambda prefix: sorted(kinds, key=lambda k: -row[f"{prefix}{k}_pct"])  # noqa: E731
+    return "same ranking as the study" if rank("") == rank("study_") else "ranking differs from the study"
+
+
+def energy_table(results, potential_ref, kinetic_ref, twins=None):
+    """Shares for the samples that broke here or in the study, ours beside the study's.
+
+    A set without a study twin appears only if it broke here (empty study columns, verdict 'no study
+    value'); when none of the sets broke, a last line says so (set_id 'none', verdict 'no set broke')."""
     columns = [("bending", "E_bending", "bending_pct"), ("normal", "E_normal", "normal_pct"),
                ("shear", "E_shear", "shearing_pct"), ("twisting", "E_twisting", "twisting_pct"),
                ("kinetic_linear", "Ek_linear", "linear_pct"), ("kinetic_rotational", "Ek_rotational", "rotational_pct")]
+    twins = set(potential_ref.index) if twins is None else set(twins)
     rows = []
     for r in results:
-        in_study = r["set_id"] in potential_ref.index
+        in_study = r["set_id"] in potential_ref.index and r["set_id"] in twins
         ours = r["status"] == "ok" and r["broke"]
         if not (ours or in_study):
             continue
         row = {"set_id": r["set_id"], "broke": r["broke"] if r["status"] == "ok" else "unstable",
-               "study_broke": in_study, "cohesion_MPa": r["cohesion_Pa"] / MPA}
+               "study_broke": in_study if r["set_id"] in twins else None, "cohesion_MPa": r["cohesion_Pa"] / MPA}
         for name, ours_key, study_key in columns:
             row[f"{name}_pct"] = r.get(f"share_{ours_key}", np.nan) if ours else np.nan
             ref = potential_ref if study_key in potential_ref.columns else kinetic_ref
             row[f"study_{name}_pct"] = ref.loc[r["set_id"], study_key] if r["set_id"] in ref.index else np.nan
+        row["verdict"] = energy_verdict(row, in_study, ours)
         rows.append(row)
-    return pd.DataFrame(rows)
+    if not any(r["status"] == "ok" and r["broke"] for r in results):
+        rows.append({"set_id": "none", "broke": False, "study_broke": None, "cohesion_MPa": np.nan,
+                     "verdict": f"no set broke (of {len(results)} runs): no breaking range, no energy shares"})
+    return pd.DataFrame(rows, columns=ENERGY_COLUMNS)
 
 
 def loglog_slope(frame, x, y):
@@ -120,26 +177,38 @@ def paired_effect(frame, vary, fixed, value):
     return effects
 
 
+def not_applicable(why):
+    return f"not applicable ({why})"
+
+
 def claims(micro_macro, energy):
+    """Section 4.2.4 claims; a claim the runs have no data for says 'not applicable (why)'."""
     ok = micro_macro[micro_macro.status == "ok"]
+    twins = micro_macro[micro_macro.study_macro_young_GPa.notna()]
     rows = []
 
     slope, r2 = loglog_slope(ok, "micro_young_GPa", "macro_young_GPa")
-    s_slope, s_r2 = loglog_slope(micro_macro, "micro_young_GPa", "study_macro_young_GPa")
+    s_slope, s_r2 = loglog_slope(twins, "micro_young_GPa", "study_macro_young_GPa")
     ratio = ok.macro_over_micro_young.median()
-    study_ratio = micro_macro.study_macro_over_micro_young.median()
+    study_ratio = twins.study_macro_over_micro_young.median()
+    n_young = ok.micro_young_GPa.nunique()
     rows.append({
         "claim": "macro Young's modulus is proportional to micro Young's modulus",
-        "study": f"log-log slope {s_slope:.3f} (R^2 {s_r2:.3f}) over its sets",
-        "ours": f"log-log slope {slope:.3f} (R^2 {r2:.3f}) over {len(ok)} stable sets",
-        "verdict": "reproduced" if abs(slope - 1) < 0.05 and r2 > 0.98 else "not reproduced",
+        "study": (f"log-log slope {s_slope:.3f} (R^2 {s_r2:.3f}) over its sets" if np.isfinite(s_slope)
+                  else f"{NO_STUDY} (fewer than two of these sets are the study's)"),
+        "ours": f"log-log slope {slope:.3f} (R^2 {r2:.3f}) over {len(ok)} stable sets" if np.isfinite(slope)
+        else f"{len(ok)} stable sets, {n_young} micro E value(s)",
+        "verdict": ("reproduced" if abs(slope - 1) < 0.05 and r2 > 0.98 else "not reproduced") if np.isfinite(slope)
+        else not_applicable("fewer than two stable sets of different micro E"),
         "note": "proportional read as a log-log slope within 0.05 of 1 with R^2 > 0.98",
     })
     rows.append({
         "claim": "(constant of that proportionality) macro E / micro E",
-        "study": f"median {study_ratio:.2f}",
-        "ours": f"median {ratio:.2f}",
-        "verdict": "reproduced" if abs(ratio / study_ratio - 1) < 0.2 else "not reproduced",
+        "study": f"median {study_ratio:.2f}" if np.isfinite(study_ratio) else f"{NO_STUDY} (no set is the study's)",
+        "ours": f"median {ratio:.2f}" if np.isfinite(ratio) else "no stable set",
+        "verdict": ("reproduced" if abs(ratio / study_ratio - 1) < 0.2 else "not reproduced")
+        if np.isfinite(ratio) and np.isfinite(study_ratio)
+        else not_applicable("no set with a study value" if np.isfinite(ratio) else "no stable set"),
         "note": "a bonded sphere pack in SI is softer than its bonds (here below 1); the study's ratio near 5 "
                 "at every E and density points to a unit factor in its micro or macro E (README)",
     })
@@ -151,8 +220,10 @@ def claims(micro_macro, energy):
     rows.append({
         "claim": "cohesion leaves macro Young's modulus unchanged (other micro parameters fixed)",
         "study": "equal E for Tests 1/2 and 3/4 (940); at most 2 % apart in the other pairs",
-        "ours": f"{len(spreads)} groups; largest relative spread of macro E {100 * worst:.1f} %",
-        "verdict": ("reproduced" if worst < 0.05 else "not reproduced") if spreads else "not testable here",
+        "ours": f"{len(spreads)} groups; largest relative spread of macro E {100 * worst:.1f} %" if spreads
+        else "no two stable sets differ only in cohesion",
+        "verdict": ("reproduced" if worst < 0.05 else "not reproduced") if spreads
+        else not_applicable("no two stable sets that differ only in cohesion"),
         "note": "macro E is fitted at 10-50 % of the peak stress, before significant breakage",
     })
 
@@ -162,50 +233,68 @@ def claims(micro_macro, energy):
     rows.append({
         "claim": "lower micro Poisson's ratio gives higher macro Young's modulus",
         "study": "e.g. 940 Tests 13 (nu 0.25) 492 GPa vs 15 (nu 0.34) 480 GPa; Tests 17/16/14",
-        "ours": f"{sum(decreasing)} of {len(decreasing)} groups with macro E falling as micro nu rises: "
+        "ours": "no two stable sets differ only in micro Poisson's ratio" if not decreasing else
+        f"{sum(decreasing)} of {len(decreasing)} groups with macro E falling as micro nu rises: "
                 + "; ".join(f"{'/'.join(ids)}: " + "/".join(f"{x:.3g}" for x in v) for ids, _, v in nu_effects),
         "verdict": ("reproduced" if all(decreasing) else "partly reproduced" if any(decreasing) else "not reproduced")
-        if decreasing else "not testable here",
+        if decreasing else not_applicable("no two stable sets that differ only in micro Poisson's ratio"),
         "note": "",
     })
 
-    broken = energy[energy.broke == True]  # noqa: E712
+    broken = energy[energy.broke.astype(str) == "True"]
+    study = {k: energy[f"study_{k}_pct"].mean() for k in ("normal", "shear", "bending", "twisting")}
+    study_text = ("normal {normal:.1f} %, shear {shear:.1f} %, bending {bending:.1f} %, twisting {twisting:.1f} % "
+                  "(mean over its broken samples)".format(**study) if np.isfinite(study["normal"])
+                  else f"{NO_STUDY} (no set is one of the study's broken samples)")
+    study_linear = energy["study_kinetic_linear_pct"].dropna()
+    study_kinetic = (f"linear share {study_linear.min():.0f}-{study_linear.max():.0f} % (Test 1 at 940: 3.8 %); "
+                     "cohesion 10^4 sets mostly near 80 %, cohesion <= 10^3 near 94 %" if len(study_linear)
+                     else f"{NO_STUDY} (no set is one of the study's broken samples)")
     if len(broken):
         mean = {k: broken[f"{k}_pct"].mean() for k in ("normal", "shear", "bending", "twisting")}
-        study = {k: energy[f"study_{k}_pct"].mean() for k in ("normal", "shear", "bending", "twisting")}
         order = mean["normal"] > mean["shear"] > max(mean["bending"], mean["twisting"])
         gap = mean["shear"] / max(mean["bending"], mean["twisting"])
         rows.append({
             "claim": "potential energy in the breaking range: normal > shear >> bending, twisting",
-            "study": "normal {normal:.1f} %, shear {shear:.1f} %, bending {bending:.1f} %, twisting {twisting:.1f} % "
-                     "(mean over its broken samples)".format(**study),
+            "study": study_text,
             "ours": "normal {normal:.1f} %, shear {shear:.1f} %, bending {bending:.1f} %, twisting {twisting:.1f} % "
                     "(mean over {n} broken samples)".format(n=len(broken), **mean),
             "verdict": ("reproduced" if order and gap > 5 else "partly reproduced" if order else "not reproduced"),
             "note": f"shear / max(bending, twisting) = {gap:.1f} here ('>>' read as more than 5x)",
         })
         linear = broken["kinetic_linear_pct"]
-        study_linear = energy["study_kinetic_linear_pct"].dropna()
         high_c = broken[broken.cohesion_MPa >= 1e4].kinetic_linear_pct.mean()
         low_c = broken[broken.cohesion_MPa < 1e4].kinetic_linear_pct.mean()
+        grouped = np.isfinite(high_c) and np.isfinite(low_c)
         rows.append({
             "claim": "linear kinetic energy dominates; two groups near 80/20 and 94/6 set by cohesion",
-            "study": f"linear share {study_linear.min():.0f}-{study_linear.max():.0f} % (Test 1 at 940: 3.8 %); "
-                     "cohesion 10^4 sets mostly near 80 %, cohesion <= 10^3 near 94 %",
+            "study": study_kinetic,
             "ours": f"linear share {linear.min():.1f}-{linear.max():.1f} % (mean {linear.mean():.1f} %); "
                     f"cohesion >= 10^4 MPa: {high_c:.1f} %, < 10^4 MPa: {low_c:.1f} %",
-            "verdict": ("reproduced" if linear.min() > 50 and high_c < low_c - 5 else
+            "verdict": ("reproduced" if linear.min() > 50 and grouped and high_c < low_c - 5 else
                         "partly reproduced" if linear.min() > 50 else "not reproduced"),
             "note": "the dominance part holds if every broken sample has > 50 % linear; the cohesion grouping "
-                    "needs the high-cohesion mean at least 5 points lower",
+                    "needs the high-cohesion mean at least 5 points lower"
+                    + ("" if grouped else " (not testable here: the broken sets are all on one side of 10^4 MPa)"),
         })
-    agree = (micro_macro.broke.astype(str) == micro_macro.study_broke.astype(str)).sum()
+    else:
+        for claim, text in (("potential energy in the breaking range: normal > shear >> bending, twisting", study_text),
+                            ("linear kinetic energy dominates; two groups near 80/20 and 94/6 set by cohesion",
+                             study_kinetic)):
+            rows.append({"claim": claim, "study": text, "ours": f"no set broke (of {len(micro_macro)} sets)",
+                         "verdict": not_applicable("no set broke: no breaking range"),
+                         "note": "energy shares are time averages over the breaking range, which needs a failure"})
+    compared = micro_macro[micro_macro.study_broke.notna()]
+    agree = int((compared.broke.astype(str) == compared.study_broke.astype(str)).sum())
+    n_broke = int((micro_macro.broke.astype(str) == "True").sum())
     rows.append({
         "claim": "which samples break within the study's loading (its Tables 3 and 5)",
-        "study": f"{int(micro_macro.study_broke.sum())} of {len(micro_macro)} sets broke",
-        "ours": f"{int((micro_macro.broke == True).sum())} broke; same outcome as the study for {agree} of "  # noqa: E712
-                f"{len(micro_macro)} sets",
-        "verdict": "reproduced" if agree == len(micro_macro) else "partly reproduced" if agree else "not reproduced",
+        "study": (f"{int(compared.study_broke.astype(bool).sum())} of {len(compared)} sets broke" if len(compared)
+                  else f"{NO_STUDY} (no set is the study's)"),
+        "ours": (f"{n_broke} broke; same outcome as the study for {agree} of {len(compared)} sets" if len(compared)
+                 else f"{n_broke} of {len(micro_macro)} sets broke"),
+        "verdict": ("reproduced" if agree == len(compared) else "partly reproduced" if agree else "not reproduced")
+        if len(compared) else not_applicable("no set with a study value"),
         "note": "the strain cap (5 %) is the study's total platen travel; a set that has not failed by then "
                 "counts as not broken, as in the study's limited simulation time",
     })
@@ -223,7 +312,7 @@ def plot_stress_strain(records, density, path):
     if ax.lines:
         ax.legend(fontsize=7, ncol=2)
     else:
-        ax.text(0.5, 0.5, "no sample broke", transform=ax.transAxes, ha="center")
+        ax.text(0.5, 0.5, f"no sample of density {density:g} kg/m3 broke", transform=ax.transAxes, ha="center")
     save_figure(fig, path)
 
 
@@ -247,7 +336,8 @@ def plot_energy(energy, path):
 
 def plot_young(micro_macro, path):
     fig, ax = plt.subplots(figsize=(5.5, 4.5))
-    for density, marker in ((940, "o"), (2260, "s")):
+    markers = dict(zip(sorted(micro_macro.density_kg_m3.unique()), "os^vD<>p*h"))
+    for density, marker in markers.items():
         d = micro_macro[micro_macro.density_kg_m3 == density]
         ax.loglog(d.micro_young_GPa, d.macro_young_GPa, marker, label=f"YADE, {density} kg/m3")
         ax.loglog(d.micro_young_GPa, d.study_macro_young_GPa, marker, mfc="none", label=f"study, {density} kg/m3")
@@ -265,7 +355,8 @@ def main():
     macro_ref, potential_ref, kinetic_ref = study_tables(args.reference)
     results = [uniaxial.analyse(p) for p in args.records]
     micro_macro = micro_macro_table(results, macro_ref, set(potential_ref.index))
-    energy = energy_table(results, potential_ref, kinetic_ref)
+    energy = energy_table(results, potential_ref, kinetic_ref,
+                          [r["set_id"] for r in results if study_twin(r, macro_ref) is not None])
     write_table(micro_macro, f"{args.tables}/uniaxial_micro_macro.csv", f"{args.tables}/uniaxial_micro_macro.md")
     write_table(energy, f"{args.tables}/uniaxial_energy_shares.csv", f"{args.tables}/uniaxial_energy_shares.md")
     write_table(claims(micro_macro, energy), f"{args.tables}/uniaxial_claims.csv")
