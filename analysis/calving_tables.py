@@ -9,6 +9,10 @@ impact time, ours in SI and mapped to the study's units, the study's values besi
 calving_seismograms_<scenario>.png, calving_snapshots_<scenario>.png, calving_surface_attenuation.png,
 calving_peaks_vs_volume_height.png, calving_onset_times.png, calving_impact_times.png.
 Unstable runs are listed with status 'unstable' and never enter a claim.
+
+Any heights and volumes tabulate (README "Your own material"): a scenario is the study's only if its height
+(3, 5, 10 m) and volume (180, 200, 220 m3) are exactly the study's; any other row gets empty study columns
+and the verdict "no study value", and a claim that needs the study's scenarios says "not applicable (why)".
 """
 import math
 import os
@@ -29,6 +33,14 @@ MM = calving.MM
 STUDY_CONTACT_S = {3: 36.0, 5: 41.0, 10: 55.0}  # Section 5.2
 SURFACE, DEEP, ICE = ("R1", "R2", "R3"), ("R4", "R5", "R6"), ("R1", "R2", "R3", "R4")
 STUDY_ICE_ONSET_SPREAD_S = 25.0  # Section 5.3.2: R4 starts ~20-30 s after R1 (200 and 220 m3, h = 5 m)
+
+
+NO_STUDY = "no study value"
+
+
+def study_key(x):
+    """The study's integer height or volume if x is exactly one (3.2 m is no twin of 3 m), else None."""
+    return int(round(x)) if abs(x - round(x)) < 1e-9 else None
 
 
 def scenario_name(h, v):
@@ -57,13 +69,20 @@ def load(paths, main_event_fraction, onset_threshold):
     return records, pd.DataFrame(summaries), metrics
 
 
+def peak_ratio(m, study):
+    """Our peak |a| mapped to the study's units over the study's peak |a| (Tables 14, 15) of one receiver."""
+    ours = max(abs(calving.to_study_acceleration(m.acc_min, m.gravity)),
+               abs(calving.to_study_acceleration(m.acc_max, m.gravity))) * MM
+    return ours / max(abs(study.acc_min_mm_s2), abs(study.acc_max_mm_s2))
+
+
 def receivers_table(metrics, table14, table15):
     ref = pd.concat([table14.assign(medium="water"), table15.assign(medium="ice")], ignore_index=True)
     ref = ref.set_index(["medium", "height_m", "volume_m3", "receiver"])
     out = []
     for _, m in metrics.iterrows():
-        key = (m.medium, int(round(m.height_m)), int(round(m.volume_m3)), m.receiver)
-        study = ref.loc[key] if key in ref.index else None
+        key = (m.medium, study_key(m.height_m), study_key(m.volume_m3), m.receiver)
+        study = ref.loc[key] if None not in key and key in ref.index else None
         g = m.gravity
         ok = m.status == "ok"
         val = (lambda x: x) if ok else (lambda x: float("nan"))
@@ -87,6 +106,8 @@ def receivers_table(metrics, table14, table15):
             "distance_m": m.distance_m,
             "peak_abs_mm_s2": val(m.peak_abs * MM),
             "status": m.status,
+            "verdict": NO_STUDY if study is None else "unstable here" if not ok else
+            f"peak |a| {peak_ratio(m, study):.3g} x the study's (its units)",
         })
     return pd.DataFrame(out)
 
@@ -97,7 +118,7 @@ def impact_table(summaries):
         g = s.gravity
         tf = calving.time_factor(g)
         h = s.height_m
-        study = STUDY_CONTACT_S.get(int(round(h)), float("nan"))
+        study = STUDY_CONTACT_S.get(study_key(h), float("nan"))
         study_ff = calving.study_free_fall(h)
         rows.append({
             "height_m": h, "volume_m3": s.volume_m3, "status": s.status,
@@ -115,6 +136,8 @@ def impact_table(summaries):
             "falling_bonds_broken_share": s.falling_bonds_broken / s.falling_bonds if s.falling_bonds else float("nan"),
             "bonds_broken": s.bonds_broken_final, "bonds_initial": s.bonds_initial,
             "particles": s.particles, "steps": s.steps, "wall_seconds": s.wall_seconds,
+            "verdict": NO_STUDY if not math.isfinite(study) else
+            f"delay {(s.t_impact - s.t_free_fall) * tf:.3g} study-s against the study's {study - study_ff:.3g}",
         })
     return pd.DataFrame(rows)
 
@@ -343,14 +366,16 @@ def claims(metrics, summaries, table14, figures_dir):
                          for _, r in imp.groupby("height_m").mean(numeric_only=True).reset_index().iterrows())
         study_delay = [STUDY_CONTACT_S[h] - calving.study_free_fall(h) for h in (3, 5, 10)]
         ours_delay = imp.groupby("height_m").impact_minus_free_fall_in_study_units_s.mean()
-        close = np.mean([abs(ours_delay.get(h, np.nan) - d) <= 0.5 * d for h, d in zip((3, 5, 10), study_delay)])
+        common = [(h, d) for h, d in zip((3, 5, 10), study_delay) if h in ours_delay.index]
+        close = np.mean([abs(ours_delay[h] - d) <= 0.5 * d for h, d in common]) if common else float("nan")
         rows.append({
             "claim": "Contact time = free fall from the fall height + the time to break off",
             "study": ("contact at 36, 41, 55 s (3, 5, 10 m); free fall under the scripts' 9.81 mm/s2 takes "
                       + ", ".join(f"{calving.study_free_fall(h):.1f}" for h in (3, 5, 10)) + " s, leaving "
                       + ", ".join(f"{d:.1f}" for d in study_delay) + " s to break off"),
             "ours": ours + f" ({fig('impact_times')})",
-            "verdict": verdict_share(close if math.isfinite(close) else float("nan")),
+            "verdict": verdict_share(close) if common
+            else "not applicable (no fall height of the study's: 3, 5, 10 m)",
             "note": "means over the volumes per height; study-s = our s x sqrt(g / g_study) = 31.6; reproduced when "
                     "our mapped delay is within 50 % of the study's at 2 of 3 heights",
         })

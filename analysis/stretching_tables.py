@@ -9,6 +9,10 @@ strains of their peaks), stretching_crack_types.{csv,md} (Table 12: crack type a
 stretching_claims.csv and the figures stretching_{k_to_young, stress_strain, kinetic_energy,
 potential_energy, bonds, broken_bonds, max_energies, snapshots}.png. Unstable runs are listed (status)
 but never enter a fit or a claim.
+
+Any normalK list tabulates (README "Your own material"): a model is the study's only if its name and normalK
+are those of Table 10; any other model gets empty study columns and the verdict (match) "no study value", and
+a claim about the study's models A-C or E-G that no run has says "not applicable (why)".
 """
 import json
 import os
@@ -25,6 +29,16 @@ from analysis.records import read_record  # noqa: E402
 from analysis.tables import claims_frame, save_figure, table_parser, write_table  # noqa: E402
 
 MPA = 1e-6
+NO_STUDY = "no study value"
+
+
+def mark_twins(runs, study_young):
+    """Flag each run whose model is one of Table 10's with the study's normalK (row['study_twin'])."""
+    for r in runs:
+        model, k = r["row"]["model"], r["row"]["normalK"]
+        r["row"]["study_twin"] = bool(model in study_young.index
+                                      and abs(float(study_young.loc[model, "k_normalK"]) - k) <= 1e-9 * abs(k))
+    return runs
 
 
 def load_runs(paths, thresholds):
@@ -67,7 +81,8 @@ def young_table(runs, study_young, analysis):
         young, r2, (e0, e1) = stretching.macro_young(rec.series.strain, rec.series.stress, analysis["young_fit"]) \
             if ok else (np.nan, np.nan, (np.nan, np.nan))
         model = row["model"]
-        study_e = float(study_young.loc[model, "macro_young_GPa"]) if model in study_young.index else np.nan
+        twin = row.get("study_twin", model in study_young.index)
+        study_e = float(study_young.loc[model, "macro_young_GPa"]) if twin else np.nan
         c = stretching.wave_speed(young, analysis["density"], row["solid_fraction"])
         rows.append({
             "model": model, "normalK": row["normalK"], "normalK_Pa": row["normalK"] * to_pa,
@@ -79,6 +94,8 @@ def young_table(runs, study_young, analysis):
             "calibration_strength_MPa": row["strength_Pa"] * MPA if ok else np.nan,
             "calibration_strain_at_peak": row["strain_at_peak"] if ok else np.nan,
             "status": row["status"],
+            "verdict": NO_STUDY if not twin else f"{young * 1e-9 / study_e:.3g} x the study's E" if ok
+            else "unstable here",
         })
     return pd.DataFrame(rows)
 
@@ -89,7 +106,8 @@ def strength_table(runs, study_strength, young):
     for r in runs:
         row = r["row"]
         ok = row["status"] == "ok"
-        study = study_value(study_strength, row["velocity_mm_s"], row["model"])
+        twin = row.get("study_twin", True)
+        study = study_value(study_strength, row["velocity_mm_s"], row["model"]) if twin else np.nan
         c = speeds.get(row["model"], np.nan)
         rows.append({
             "model": row["model"], "normalK": row["normalK"], "velocity_mm_s": row["velocity_mm_s"],
@@ -105,7 +123,9 @@ def strength_table(runs, study_strength, young):
             "max_ep_J": row["max_ep_J"] if ok else np.nan,
             "bonds_initial": row["bonds_initial"], "bonds_broken": row["bonds_broken"],
             "steps": row["steps"], "dt_s": row["dt"], "cpu_s": row["cpu_seconds"],
-            "status": row["status"], "stop_reason": row["stop_reason"],
+            "status": row["status"], "stop_reason": row["stop_reason"], "study_twin": twin,
+            "verdict": NO_STUDY if not study == study else (f"{row['strength_Pa'] * MPA / study:.3g} x the study's "
+                                                             "strength" if ok else "unstable here"),
         })
     return pd.DataFrame(rows)
 
@@ -115,13 +135,13 @@ def crack_table(runs, study_types):
     for r in runs:
         row = r["row"]
         ok = row["status"] == "ok"
-        study = study_value(study_types, row["velocity_mm_s"], row["model"])
+        study = study_value(study_types, row["velocity_mm_s"], row["model"]) if row.get("study_twin", True) else ""
         study = study if isinstance(study, str) else ""
         ours = row["crack_type"] if ok else "unstable"
         rows.append({
             "model": row["model"], "normalK": row["normalK"], "velocity_mm_s": row["velocity_mm_s"],
             "crack_type": ours, "crack_type_study": study,
-            "match": ("yes" if ours == study else "no") if study else "",
+            "match": ("yes" if ours == study else "no") if study else NO_STUDY,
             "main_drop": row["m_main_drop"], "burst": row["m_burst"], "spread": row["m_spread"],
             "pre_peak": row["m_pre_peak"], "noise": row["m_noise"],
             "bonds_broken": row["bonds_broken"], "crack_clusters": row["crack_clusters"],
@@ -141,9 +161,16 @@ def verdict(good, partly):
 
 def claims(strength, cracks, young, study_strength, study_types):
     ok = strength[strength.status == "ok"]
-    speeds = sorted(v for v in ok.velocity_mm_s.unique() if int(round(v)) in study_strength.index)
-    weak = [m for m in ("A", "B", "C") if m in set(ok.model)]
-    stiff = [m for m in ("E", "F", "G") if m in set(ok.model)]
+    speeds = sorted(v for v in ok.velocity_mm_s.unique()
+                    if abs(v - round(v)) < 1e-9 and int(round(v)) in study_strength.index)
+    twins = set(ok.model[ok.study_twin]) if "study_twin" in ok else set(ok.model)
+    weak = [m for m in ("A", "B", "C") if m in twins]
+    stiff = [m for m in ("E", "F", "G") if m in twins]
+    # the claims about the study's models: 'not applicable' without any of its models or velocities
+    no_speed = None if speeds else "not applicable (no pull at a velocity of the study's Table 11: 5, 10, 50 mm/s)"
+    not_applicable = ("not applicable (no model of the study's Table 10 with its normalK)" if not twins else
+                      "not applicable (no pull at a velocity of the study's Table 11: 5, 10, 50 mm/s)"
+                      if not speeds else None)
     pulls = ok[ok.velocity_mm_s.isin(speeds)]
     rows = []
 
@@ -161,7 +188,7 @@ def claims(strength, cracks, young, study_strength, study_types):
         "claim": "strength weakly dependent on k for weak models A-C (Table 11, Fig. 32-34)",
         "study": "max/min strength over A-C: " + ", ".join(f"{v:g} mm/s {study_ratios[v]:.3f}" for v in speeds),
         "ours": ", ".join(f"{v:g} mm/s {ratios[v]:.3g}" for v in speeds) if ratios else "fewer than two weak models",
-        "verdict": verdict(good, partly) if ratios else "not testable here",
+        "verdict": not_applicable or (verdict(good, partly) if ratios else "not testable here"),
         "note": "weak = max/min <= 1.25 at a velocity; figure stretching_stress_strain.png; normalK of C is 10 x A's",
     })
     # 2. strength almost linear in velocity for the weak models
@@ -173,12 +200,12 @@ def claims(strength, cracks, young, study_strength, study_types):
         "claim": "strength almost linear in velocity for weak models A-C (dynamic strengthening, Table 11)",
         "study": "log-log slope of strength vs velocity: " + ", ".join(f"{m} {s:.2f}" for m, s in study_slopes.items()),
         "ours": ", ".join(f"{m} {s:.2f}" for m, s in slopes.items()) if slopes else "no weak model",
-        "verdict": verdict(good, partly) if len(speeds) >= 2 and slopes else "not testable here",
+        "verdict": not_applicable or (verdict(good, partly) if len(speeds) >= 2 and slopes else "not testable here"),
         "note": "linear = slope in [0.8, 1.2] for every weak model; partly: some slope >= 0.3; "
                 "figure stretching_stress_strain.png",
     })
     # 3. strong increase of strength with k for the stiff models
-    if len(stiff) >= 2:
+    if len(stiff) >= 2 and speeds:
         first, last = stiff[0], stiff[-1]
         ours_ratio = {v: by(last, v, "strength_MPa") / by(first, v, "strength_MPa") for v in speeds}
         study_ratio = {v: study_strength.loc[int(v), last] / study_strength.loc[int(v), first] for v in speeds}
@@ -196,9 +223,11 @@ def claims(strength, cracks, young, study_strength, study_types):
         })
     else:
         rows.append({"claim": "strong increase of strength with k for stiff models E-G", "study": "", "ours": "",
-                     "verdict": "not testable here", "note": "fewer than two stiff models run"})
+                     "verdict": not_applicable or "not testable here",
+                     "note": "fewer than two stiff models run"})
     # 4. type I for the weakest models and for high velocity
     ct = cracks[(cracks.status == "ok") & cracks.velocity_mm_s.isin(speeds)]
+    ct = ct[ct.model.isin(twins)]
     weakest = ct[ct.model.isin(["A", "B"])]
     fastest = ct[ct.velocity_mm_s == max(speeds)] if speeds else ct.iloc[:0]
     share_weak = (weakest.crack_type == "I").mean() if len(weakest) else np.nan
@@ -212,11 +241,12 @@ def claims(strength, cracks, young, study_strength, study_types):
     partly = share_weak >= 0.5 and share_fast >= 0.5
     rows.append({
         "claim": "type I cracking for the weakest models and for high velocity (Table 12)",
-        "study": f"A, B: 6/6 type I; {max(speeds):g} mm/s: {study_fast:.0%} type I; other runs: 2/10 type I",
+        "study": (f"A, B: 6/6 type I; {max(speeds):g} mm/s: {study_fast:.0%} type I; other runs: 2/10 type I"
+                  if speeds else "A, B: 6/6 type I; 50 mm/s: type I mostly; other runs: 2/10 type I"),
         "ours": (f"A, B: {share_weak:.0%} type I; {max(speeds):g} mm/s: {share_fast:.0%} type I; "
                  f"other runs: {share_other:.0%} type I; type equal to the study's in {matches}/{len(ct)} runs"
                  if len(ct) else ""),
-        "verdict": verdict(good, partly) if len(ct) else "not testable here",
+        "verdict": not_applicable or (verdict(good, partly) if len(ct) else "not testable here"),
         "note": "reproduced = A, B all type I, >= half of the fastest pulls type I and <= half of the other "
                 "runs type I; partly: the first two only; classifier analysis/stretching.py (thresholds in "
                 "config stretching.classifier); figures stretching_stress_strain.png, stretching_snapshots.png",
@@ -228,7 +258,7 @@ def claims(strength, cracks, young, study_strength, study_types):
         "study": "'in real numbers the strain is almost the same for all simulations'",
         "ours": (f"strain at Ek peak {pulls.strain_at_ek_peak.min():.3g}-{pulls.strain_at_ek_peak.max():.3g}, "
                  f"coefficient of variation {cv:.2f} over {len(pulls)} runs"),
-        "verdict": verdict(cv <= 0.2, cv <= 0.4) if cv == cv else "not testable here",
+        "verdict": verdict(cv <= 0.2, cv <= 0.4) if cv == cv else (no_speed or "not testable here"),
         "note": "independent = coefficient of variation <= 0.2, partly <= 0.4; figure stretching_kinetic_energy.png",
     })
     # 6. max kinetic energy about linear in velocity
@@ -249,7 +279,7 @@ def claims(strength, cracks, young, study_strength, study_types):
         "study": "'almost linear dependence' for every k",
         "ours": ("log-log slope " + ", ".join(f"{m} {s:.2f}" for m, s in ek_slopes.items())
                  + "; r^2 of a straight line " + ", ".join(f"{m} {x:.2f}" for m, x in ek_r2.items())),
-        "verdict": verdict(bool(good), bool(partly)) if ek_slopes else "not testable here",
+        "verdict": verdict(bool(good), bool(partly)) if ek_slopes else (no_speed or "not testable here"),
         "note": "linear = straight-line r^2 >= 0.9 for every model and median log-log slope in [0.7, 1.3]; "
                 "partly: median slope in [0.5, 1.5]; three velocities per model; figure stretching_max_energies.png",
     })
@@ -265,7 +295,7 @@ def claims(strength, cracks, young, study_strength, study_types):
         "claim": "max potential energy about constant in velocity (Fig. 46)",
         "study": "'almost constant'; e.g. 200 000 N/mm: about 80 000 (printed as J) at 5-50 mm/s",
         "ours": "max/min of max Epot over the velocities: " + ", ".join(f"{m} {x:.2f}" for m, x in spans.items()),
-        "verdict": verdict(bool(good), bool(partly)) if spans else "not testable here",
+        "verdict": verdict(bool(good), bool(partly)) if spans else (no_speed or "not testable here"),
         "note": "constant = max/min <= 1.33 for every model, partly: for the median model; "
                 "figure stretching_max_energies.png",
     })
@@ -276,7 +306,7 @@ def claims(strength, cracks, young, study_strength, study_types):
         "study": "'the strain for which peak of energy occurs seems not to depend on the stretching velocity and k'",
         "ours": (f"strain at Epot peak {pulls.strain_at_ep_peak.min():.3g}-{pulls.strain_at_ep_peak.max():.3g}, "
                  f"coefficient of variation {cv:.2f}"),
-        "verdict": verdict(cv <= 0.2, cv <= 0.4) if cv == cv else "not testable here",
+        "verdict": verdict(cv <= 0.2, cv <= 0.4) if cv == cv else (no_speed or "not testable here"),
         "note": "as the kinetic-energy claim; figure stretching_potential_energy.png",
     })
     slow = pulls[pulls.velocity_mm_s == min(speeds)] if speeds else pulls.iloc[:0]
@@ -285,7 +315,7 @@ def claims(strength, cracks, young, study_strength, study_types):
         "claim": "max potential energy strongly dependent on k (Figs. 38-40)",
         "study": "'the maximum value of potential energy strongly depends on elastic stiffness'",
         "ours": f"log-log slope of max Epot vs normalK at {min(speeds):g} mm/s: {slope:.2f}" if speeds else "",
-        "verdict": verdict(slope >= 0.5, slope >= 0.2) if slope == slope else "not testable here",
+        "verdict": verdict(slope >= 0.5, slope >= 0.2) if slope == slope else (no_speed or "not testable here"),
         "note": "strong = slope >= 0.5, partly >= 0.2; figure stretching_max_energies.png",
     })
     return claims_frame(rows)
@@ -470,6 +500,7 @@ def main(argv=None):
     analysis = json.loads(open(a.analysis).read() if os.path.exists(a.analysis) else a.analysis)
     runs = load_runs(a.records, analysis["classifier"])
     study_young, study_strength, study_types = study_tables(a.reference)
+    mark_twins(runs, study_young)
     young = young_table(runs, study_young, analysis)
     strength = strength_table(runs, study_strength, young)
     cracks = crack_table(runs, study_types)
