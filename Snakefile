@@ -34,6 +34,13 @@ rule all:
         stability_outputs(),  # the stability sweep (docs/stability.md; about 6 minutes on one core)
 
 
+rule study:
+    # `snakemake study`: the scenes' runs and tables only (no audit, no stability sweep), e.g. on one's own
+    # parameter sets and materials (README "Your own material", config/examples/own_material.yaml).
+    input:
+        study_outputs(),
+
+
 rule tables:
     # Rebuilds every table and figure from the records on disk; a missing record is an error, not a rerun.
     input:
