@@ -2,7 +2,9 @@
 
 Claims tables (one row per finding of the study) share the columns of CLAIM_COLUMNS:
 claim, study (what the study says, with its number where it gives one), ours (our measured figure),
-verdict ('reproduced', 'partly reproduced', 'not reproduced', 'not testable here'), note.
+verdict ('reproduced', 'partly reproduced', 'not reproduced', 'not testable here', or 'not applicable (why)'
+when the runs have no data the claim needs, e.g. one's own sets of which none broke: README "Your own
+material"), note.
 """
 import argparse
 import os

@@ -160,7 +160,11 @@ def test_smoke_tables_have_their_rows(calving_smoke):
     assert impact.t_free_fall_s.iloc[0] == pytest.approx(math.sqrt(2 * 1.0 / 9.81), rel=1e-3)
     claims = pd.read_csv(calving_smoke / "tables" / "calving_claims.csv")
     assert len(claims) >= 10
-    assert set(claims.verdict) <= VERDICTS
+    # the smoke's 1 m fall is none of the study's heights (3, 5, 10 m): the contact-time claim has nothing to
+    # compare with (issue 14); every other claim keeps the four verdicts
+    contact = claims.claim.str.startswith("Contact time")
+    assert claims.verdict[contact].tolist() == ["not applicable (no fall height of the study's: 3, 5, 10 m)"]
+    assert set(claims.verdict[~contact]) <= VERDICTS
     assert (calving_smoke / "tables" / "calving_receivers.md").read_text().count("\n") >= 12
     for name in ("seismograms_h1_L2", "snapshots_h1_L2", "surface_attenuation", "impact_times", "onset_times"):
         assert (calving_smoke / "figures" / f"calving_{name}.png").stat().st_size > 10000
