@@ -27,3 +27,16 @@ def test_only_listed_pairs_are_bonded_and_gaps_start_stress_free(tmp_path):
     assert result["missing"] == result["extra"] == 0
     assert result["extra_after_steps"] == result["missing_after_steps"] == 0
     assert result["max_force_over_strength"] < 1e-6
+
+
+def test_yade_bond_count_equals_gengeo_bond_list(tmp_path):
+    # A real GenGeo packing (the study's packer): YADE holds exactly GenGeo's bonds, pair by pair, although a
+    # detection factor of 1.05 would bond many more pairs of this dense pack.
+    from test_gengeo_packing import BOX, pack
+
+    path, _, radii, bonds, _ = pack(tmp_path, "box", BOX)
+    result = run_yade_json(SCRIPT, path, 1.05)
+    assert result["listed"] == len(bonds) > len(radii)
+    assert result["bonds"] == len(bonds)
+    assert result["missing"] == result["extra"] == result["extra_after_steps"] == result["missing_after_steps"] == 0
+    assert result["max_force_over_strength"] < 1e-3
