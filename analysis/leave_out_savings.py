@@ -54,7 +54,7 @@ CALVING_KEYS = ("geometry", "gravity", "ice", "water", "wall_young_Pa", "damping
 BRAZILIAN_KEYS = ("poisson", "tan_angle", "friction", "density", "damping", "plate_young_factor", "dt_fraction",
                   "allow_dt_above_bound", "velocity_over_c", "ramp_transits", "records_per_transit",
                   "displacement_cap", "stop_drop_fraction", "bond_detection_factor", "criterion", "eq17_every",
-                  "max_steps", "study_rmax")
+                  "esys_every", "esys_beta1", "esys_beta2", "esys_truncated", "max_steps", "study_rmax")
 RECORDS_OFF = 1e-6              # records_per_transit that leaves one record at the end of a capped run
 
 
@@ -73,7 +73,7 @@ def compression_params(config, steps):
     params = {k: scene[k] for k in (
         "friction", "damping", "dt_fraction", "allow_dt_above_bound", "velocity_over_c", "velocity_per_strength",
         "ramp_transits", "records_per_transit", "strain_cap", "stop_drop_fraction", "bond_detection_factor",
-        "criterion", "eq17_every")}
+        "criterion", "eq17_every", "esys_every", "esys_beta1", "esys_beta2", "esys_truncated")}
     params.update({"set_id": COMPRESSION_SET, "density": float(row.density_kg_m3),
                    "young_Pa": float(row.micro_young) * units["young_to_Pa"], "poisson": float(row.micro_poisson),
                    "cohesion_Pa": float(row.micro_cohesion) * units["cohesion_to_Pa"],

@@ -108,8 +108,13 @@ brazilian:                        # Brazilian disc test, study Section 4.3 and T
   displacement_cap: 0.1           # stop at this plate travel / D if the disc has not split
   stop_drop_fraction: 0.2         # split: load below this fraction of its peak, after the ramp
   bond_detection_factor: 1.05     # pairs closer than 1.05 (R1+R2) are bonded
-  criterion: yade                 # yade: YADE's force criterion (Eq. 18); eq17: the study's Eq. 17 from Python
+  criterion: yade                 # yade: YADE's force criterion (Eq. 18); eq17: the study's Eq. 17 from Python;
+                                  # esys: ESyS-Particle 2.3.5's BrittleBeam rule (forces in C++, moments from Python)
   eq17_every: 10                  # steps between Eq. 17 checks when criterion = eq17
+  esys_every: 10                  # steps between checks of ESyS's moment terms when criterion = esys
+  esys_beta1: 1.0                 # ESyS BrittleBeamPrms beta1 (weight of bending in its normal term; its default 1)
+  esys_beta2: 1.0                 # ESyS beta2 (weight of twisting in its shear term; default 1)
+  esys_truncated: 1.0             # ESyS truncated (tensile cut-off of its normal term; default 1; values > 1 act as 1)
   max_steps: 2000000
 
 uniaxial_compression:
@@ -133,8 +138,13 @@ uniaxial_compression:
   strain_cap: 0.05                # the study's total platen travel: 2e6 steps x 5e-6 s x 2 x 0.5 mm/s / 0.2 m
   stop_drop_fraction: 0.3         # failure: stress below this fraction of the peak, after the peak
   bond_detection_factor: 1.05     # pairs closer than 1.05 (R1+R2) are bonded
-  criterion: yade                 # yade: YADE's force criterion (Eq. 18); eq17: the study's Eq. 17 from Python
+  criterion: yade                 # yade: YADE's force criterion (Eq. 18); eq17: the study's Eq. 17 from Python;
+                                  # esys: ESyS-Particle 2.3.5's BrittleBeam rule (forces in C++, moments from Python)
   eq17_every: 10                  # steps between Eq. 17 checks when criterion = eq17
+  esys_every: 10                  # steps between checks of ESyS's moment terms when criterion = esys
+  esys_beta1: 1.0                 # ESyS BrittleBeamPrms beta1 (weight of bending in its normal term; its default 1)
+  esys_beta2: 1.0                 # ESyS beta2 (weight of twisting in its shear term; default 1)
+  esys_truncated: 1.0             # ESyS truncated (tensile cut-off of its normal term; default 1; values > 1 act as 1)
   max_steps: 2000000
 
 calving:

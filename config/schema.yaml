@@ -153,7 +153,7 @@ properties:
     required: [packings, study_rmax, units, young, poisson, cohesion, tan_angle, friction, density, damping,
                plate_young_factor, dt_fraction, allow_dt_above_bound, velocity_over_c, ramp_transits,
                records_per_transit, displacement_cap, stop_drop_fraction, bond_detection_factor, criterion,
-               eq17_every, max_steps]
+               eq17_every, esys_every, esys_beta1, esys_beta2, esys_truncated, max_steps]
     properties:
       packings: {type: array, items: {type: string}, minItems: 1, uniqueItems: true,
                  description: "names under packings: (cylinders), one run each"}
@@ -181,15 +181,20 @@ properties:
       displacement_cap: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "plate travel / D"}
       stop_drop_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
       bond_detection_factor: {type: number, minimum: 1, maximum: 1.5}
-      criterion: {enum: [yade, eq17]}
+      criterion: {enum: [yade, eq17, esys]}
       eq17_every: {type: integer, minimum: 1}
+      esys_every: {type: integer, minimum: 1, maximum: 100000}
+      esys_beta1: {type: number, minimum: 0, maximum: 10, description: "ESyS beta1, weight of |Mb|/Mb0"}
+      esys_beta2: {type: number, minimum: 0, maximum: 10, description: "ESyS beta2, weight of |Mt|/Mt0"}
+      esys_truncated: {type: number, exclusiveMinimum: 0, maximum: 1, description: "ESyS truncated; above 1 it changes nothing"}
       max_steps: {type: integer, minimum: 1}
   uniaxial_compression:
     type: object
     additionalProperties: false
     required: [packing, parameter_sets, sets, units, friction, damping, dt_fraction, allow_dt_above_bound,
                velocity_over_c, velocity_per_strength, ramp_transits, records_per_transit, strain_cap, stop_drop_fraction,
-               bond_detection_factor, criterion, eq17_every, max_steps]
+               bond_detection_factor, criterion, eq17_every, esys_every, esys_beta1, esys_beta2, esys_truncated,
+               max_steps]
     properties:
       packing: {type: string}
       parameter_sets: {type: string, description: CSV with one row per parameter set}
@@ -215,8 +220,12 @@ properties:
       strain_cap: {type: number, exclusiveMinimum: 0, maximum: 0.5}
       stop_drop_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
       bond_detection_factor: {type: number, minimum: 1, maximum: 1.5}
-      criterion: {enum: [yade, eq17]}
+      criterion: {enum: [yade, eq17, esys]}
       eq17_every: {type: integer, minimum: 1}
+      esys_every: {type: integer, minimum: 1, maximum: 100000}
+      esys_beta1: {type: number, minimum: 0, maximum: 10, description: "ESyS beta1, weight of |Mb|/Mb0"}
+      esys_beta2: {type: number, minimum: 0, maximum: 10, description: "ESyS beta2, weight of |Mt|/Mt0"}
+      esys_truncated: {type: number, exclusiveMinimum: 0, maximum: 1, description: "ESyS truncated; above 1 it changes nothing"}
       max_steps: {type: integer, minimum: 1}
   calving:
     type: object

@@ -79,7 +79,7 @@ def uniaxial_run_params(wildcards):
     params = {k: scene[k] for k in (
         "friction", "damping", "dt_fraction", "allow_dt_above_bound", "velocity_over_c", "velocity_per_strength",
         "ramp_transits", "records_per_transit", "strain_cap", "stop_drop_fraction", "bond_detection_factor", "criterion",
-        "eq17_every", "max_steps")}
+        "eq17_every", "esys_every", "esys_beta1", "esys_beta2", "esys_truncated", "max_steps")}
     params.update({
         "set_id": wildcards.set_id,
         "density": float(row.density_kg_m3),
@@ -118,7 +118,8 @@ def brazilian_run_params(wildcards):
     params = {k: scene[k] for k in (
         "poisson", "tan_angle", "friction", "density", "damping", "plate_young_factor", "dt_fraction",
         "allow_dt_above_bound", "velocity_over_c", "ramp_transits", "records_per_transit", "displacement_cap",
-        "stop_drop_fraction", "bond_detection_factor", "criterion", "eq17_every", "max_steps", "study_rmax")}
+        "stop_drop_fraction", "bond_detection_factor", "criterion", "eq17_every", "esys_every",
+        "esys_beta1", "esys_beta2", "esys_truncated", "max_steps", "study_rmax")}
     params.update({
         "run_id": wildcards.run_id,
         "young_Pa": scene["young"] * units["young_to_Pa"],
@@ -481,7 +482,7 @@ def stability_run_params(wildcards):
     scene = config["uniaxial_compression"]
     params = {k: scene[k] for k in (
         "friction", "ramp_transits", "strain_cap", "stop_drop_fraction", "bond_detection_factor", "criterion",
-        "eq17_every")}
+        "eq17_every", "esys_every", "esys_beta1", "esys_beta2", "esys_truncated")}
     params.update(stability_case_params(STABILITY, case))
     params.update({
         "set_id": wildcards.run,

@@ -26,6 +26,7 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
 from dem.bond_book import BondBook  # noqa: E402
 from dem.bonding import bond_packing, is_bond  # noqa: E402
+from dem.breakage import esys_params  # noqa: E402
 from dem.checkpoint import Checkpoint  # noqa: E402
 from dem.cli import parse_args  # noqa: E402
 from dem.energies import WallWork, energy_balance, kinetic_energies, wall_contact_energy  # noqa: E402
@@ -68,11 +69,11 @@ top = O.bodies.append(utils.wall((0, y_high, 0), axis=1, sense=-1, material=plat
 O.engines = cohesive_engines(p["bond_detection_factor"], p["damping"],
                                  extra_bound=[Bo1_Wall_Aabb()], extra_geom=[Ig2_Wall_Sphere_ScGeom()])
 O.trackEnergy = True
-bonds_initial = bond_packing(E, nu, p["cohesion_Pa"], p["tan_angle"], p["criterion"])
+esys = esys_params(p)  # ESyS's beta1, beta2, truncated (criterion esys)
+bonds_initial = bond_packing(E, nu, p["cohesion_Pa"], p["tan_angle"], p["criterion"], esys["esys_truncated"])
 timestep = apply_network_bound(timestep)
-book = BondBook(E, nu, p["cohesion_Pa"], p["tan_angle"], p["friction"], p["criterion"])
-if p["criterion"] == "eq17":
-    add_python_engine("bond_book", book, "check_eq17", p["eq17_every"])
+book = BondBook(E, nu, p["cohesion_Pa"], p["tan_angle"], p["friction"], p["criterion"], **esys)
+book.install_check(p)  # eq17, esys: the rule from Python every eq17_every / esys_every steps
 
 wave_speed = math.sqrt(E / rho)
 speed = p["velocity_over_c"] * wave_speed

@@ -25,6 +25,7 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
 from dem.bond_book import BondBook  # noqa: E402
 from dem.bonding import bond_packing  # noqa: E402
+from dem.breakage import esys_params  # noqa: E402
 from dem.checkpoint import Checkpoint  # noqa: E402
 from dem.cli import parse_args  # noqa: E402
 from dem.energies import ENERGY_TERMS, WallWork, energy_balance, gravity_energy, kinetic_energies, wall_contact_energy  # noqa: E402
@@ -66,15 +67,15 @@ O.engines = cohesive_engines(p["bond_detection_factor"], p["damping"],
 if p.get("gravity", 0.0):  # left out (a laboratory test); only analysis/leave_out_savings.py switches it on
     O.engines[-1].gravity = (0, 0, -float(p["gravity"]))
 O.trackEnergy = True
-bonds_initial = bond_packing(E, nu, p["cohesion_Pa"], p["tan_angle"], p["criterion"])
+esys = esys_params(p)  # ESyS's beta1, beta2, truncated (criterion esys)
+bonds_initial = bond_packing(E, nu, p["cohesion_Pa"], p["tan_angle"], p["criterion"], esys["esys_truncated"])
 if p.get("network_bound", True):
     timestep = apply_network_bound(timestep)
 else:  # stability sweep: keep dt = dt_fraction x min(Eq. 21, P-wave); record the network's bound
     timestep["dt_bound_network"] = network_time_step()
     timestep["dt_limited_by"] = "eq21" if timestep["dt_bound_eq21"] <= timestep["dt_bound_pwave"] else "pwave"
-book = BondBook(E, nu, p["cohesion_Pa"], p["tan_angle"], p["friction"], p["criterion"])
-if p["criterion"] == "eq17":
-    add_python_engine("bond_book", book, "check_eq17", p["eq17_every"])
+book = BondBook(E, nu, p["cohesion_Pa"], p["tan_angle"], p["friction"], p["criterion"], **esys)
+book.install_check(p)  # eq17, esys: the rule from Python every eq17_every / esys_every steps
 
 wave_speed = math.sqrt(E / rho)
 velocity_over_c = min(p["velocity_over_c"], p["velocity_per_strength"] * p["cohesion_Pa"] / E)
@@ -181,9 +182,10 @@ record.write(args.out, provenance(p, timestep, {
     "ramp_time": p["ramp_transits"] * transit,
     **watchdog.provenance(p["max_steps"], first_step),
     **energy_balance(record),
-    "energy_released_method": "state at the last BondBook.update (every record) before YADE broke the bond "
+    "energy_released_method": "state at the last BondBook.update (every record; with criterion esys also every "
+                              "esys_every steps) before YADE broke the bond "
                               "(at its threshold if within 90 % of it), minus the pair's contact energy after and "
-                              "YADE's shearDissip share; exact at the break for eq17 (BondBook)",
+                              "YADE's shearDissip share; exact at the break for bonds BondBook breaks itself (criteria eq17, esys)",
     **checkpoint.provenance(),
 }))
 checkpoint.discard()

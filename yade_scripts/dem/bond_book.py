@@ -5,7 +5,11 @@ import math
 from yade import *  # noqa: F401,F403  (O, CohFrictPhys, engines... live in yade's namespace)
 
 from dem.beam_law import beam_properties, beam_strengths
-from dem.breakage import break_bond, eq17_damage
+from dem.breakage import bond_distance, break_bond, eq17_damage, esys_broken, esys_stresses, esys_thresholds
+from dem.engines import add_python_engine
+
+# criteria whose rule BondBook applies from Python, and the run parameter giving the steps between checks
+PYTHON_CHECKED = {"eq17": "eq17_every", "esys": "esys_every"}
 
 
 class BondBook:
@@ -14,11 +18,13 @@ class BondBook:
     YADE has one friction coefficient per contact and uses it both in the bond's shear strength
     (tan phi of Eq. 18) and, after a shear break, as the contact's friction; this resets broken
     contacts to the study's dynamic friction each time it is called. With criterion 'eq17' it also
-    applies the study's combined criterion (Eq. 17) and breaks the bonds that reach it.
+    applies the study's combined criterion (Eq. 17) and breaks the bonds that reach it; with 'esys',
+    ESyS-Particle's full BrittleBeam rule (dem.breakage), whose force-only part YADE's C++ already
+    applies every step (bond_packing's adhesions), so that only the moment terms wait for this check.
 
     Energy released by broken bonds (YADE does not track it): the elastic energy a bond held when it
-    broke minus what the same pair still holds as a frictional contact. Bonds broken here (eq17) are
-    counted exactly, at the break. Bonds YADE breaks between two calls (criterion 'yade') are found
+    broke minus what the same pair still holds as a frictional contact. Bonds broken here (eq17, esys)
+    are counted exactly, at the break. Bonds YADE breaks between two calls (criteria 'yade', 'esys') are found
     at the next call and estimated from their state at the last call where they were intact (see
     _released_at_break), minus the pair's contact energy now and minus the share YADE books itself
     as shearDissip. Between calls this is close to a lower bound (bonds gain energy up to their
@@ -30,9 +36,11 @@ class BondBook:
 
     NEAR_THRESHOLD = 0.9  # see _released_at_break
 
-    def __init__(self, E, nu, cohesion, tan_angle, friction, criterion):
+    def __init__(self, E, nu, cohesion, tan_angle, friction, criterion, esys_beta1=1.0, esys_beta2=1.0,
+                 esys_truncated=1.0):
         self.E, self.nu, self.cohesion = E, nu, cohesion
         self.tan_angle, self.friction, self.criterion = tan_angle, friction, criterion
+        self.esys_beta1, self.esys_beta2, self.esys_truncated = esys_beta1, esys_beta2, esys_truncated
         self.initial = None
         self.thresholds = {}
         # (id1, id2) -> (energy, En, Es, Eb, Et, Fn, kn, ks, Fr0, Fs0, tan phi) of each bond intact at the last call
@@ -43,9 +51,21 @@ class BondBook:
         key = (i.id1, i.id2)
         t = self.thresholds.get(key)
         if t is None:
-            beam = beam_properties(self.E, self.nu, O.bodies[i.id1].shape.radius, O.bodies[i.id2].shape.radius)
-            t = self.thresholds[key] = beam_strengths(self.cohesion, beam)
+            r1, r2 = O.bodies[i.id1].shape.radius, O.bodies[i.id2].shape.radius
+            if self.criterion == "esys":  # ESyS's beam: from the centre distance at bonding
+                t = esys_thresholds(self.cohesion, self.tan_angle, bond_distance(r1, r2, i.phys.unp))
+            else:
+                t = beam_strengths(self.cohesion, beam_properties(self.E, self.nu, r1, r2))
+            self.thresholds[key] = t
         return t
+
+    def _breaks(self, i, fn, fs, mt, mb):
+        """The Python-checked rule (eq17 or esys) on one intact bond; fn > 0 in compression."""
+        t = self._thresholds(i)
+        if self.criterion == "eq17":
+            return eq17_damage(-fn, fs, mt, mb, t, self.tan_angle, fn) >= 1.0
+        normal, shear = esys_stresses(-fn, fs, mt, mb, t, self.esys_beta1, self.esys_beta2)
+        return esys_broken(normal, shear, self.esys_truncated)
 
     def _retained_after_break(self, p, fn):
         """Elastic energy a bond keeps as a frictional contact once broken: the normal part in
@@ -68,7 +88,7 @@ class BondBook:
         total, en, es, eb, et, fn, kn, ks, fr0, fs0, tan_phi = bond
         fs = math.sqrt(2.0 * es * ks)
         energy = total
-        if self.criterion == "yade" and fr0 < 1e299:
+        if self.criterion in ("yade", "esys"):  # YADE's C++ breaks bonds (eq17: never)
             max_fs = max(fs0 + fn * tan_phi, 1e-300)
             shear, tension = fs / max_fs, max(-fn, 0.0) / fr0
             if max(shear, tension) >= self.NEAR_THRESHOLD:
@@ -94,7 +114,7 @@ class BondBook:
         """
         intact = 0
         e_normal = e_shear = e_bending = e_twisting = e_contacts = 0.0
-        eq17 = self.criterion == "eq17"
+        checked = self.criterion in PYTHON_CHECKED
         last, now, former = self.last_energy, {}, {}
         for i in O.interactions:
             p = i.phys
@@ -109,15 +129,15 @@ class BondBook:
                 if key in last:  # a bond broken since the last call, now a contact
                     former[key] = (e, p.normalForce.dot(i.geom.normal))
                 continue
-            en = 0.5 * p.normalForce.squaredNorm() / p.kn
-            es = 0.5 * p.shearForce.squaredNorm() / p.ks
-            eb = 0.5 * p.moment_bending.squaredNorm() / p.kr
-            et = 0.5 * p.moment_twist.squaredNorm() / p.ktw
-            if eq17:
-                fn = p.normalForce.dot(i.geom.normal)  # > 0 in compression
-                damage = eq17_damage(-fn, p.shearForce.norm(), p.moment_twist.norm(), p.moment_bending.norm(),
-                                     self._thresholds(i), self.tan_angle, fn)
-                if damage >= 1.0:
+            # each vector read once from YADE (every read is a boost::python call)
+            force_n, force_s, moment_b, moment_t = p.normalForce, p.shearForce, p.moment_bending, p.moment_twist
+            en = 0.5 * force_n.squaredNorm() / p.kn
+            es = 0.5 * force_s.squaredNorm() / p.ks
+            eb = 0.5 * moment_b.squaredNorm() / p.kr
+            et = 0.5 * moment_t.squaredNorm() / p.ktw
+            fn = force_n.dot(i.geom.normal)  # > 0 in compression
+            if checked:
+                if self._breaks(i, fn, force_s.norm(), moment_t.norm(), moment_b.norm()):
                     kept = self._retained_after_break(p, fn)
                     self.released += max(0.0, en + es + eb + et - kept)  # exact: at the break
                     e_contacts += kept
@@ -129,7 +149,7 @@ class BondBook:
             e_shear += es
             e_bending += eb
             e_twisting += et
-            now[(i.id1, i.id2)] = (en + es + eb + et, en, es, eb, et, p.normalForce.dot(i.geom.normal), p.kn, p.ks,
+            now[(i.id1, i.id2)] = (en + es + eb + et, en, es, eb, et, fn, p.kn, p.ks,
                                    p.normalAdhesion, p.shearAdhesion, p.tangensOfFrictionAngle)
         for key, bond in last.items():  # broken by YADE (or erased) since the last call
             if key not in now:
@@ -140,6 +160,13 @@ class BondBook:
         return {"bonds_intact": intact, "E_normal": e_normal, "E_shear": e_shear, "E_bending": e_bending,
                 "E_twisting": e_twisting, "E_contacts": e_contacts, "E_released": self.released}
 
-    def check_eq17(self):
-        """Engine hook: apply Eq. 17 between records (the energies it returns are not needed)."""
+    def check_breakage(self):
+        """Engine hook: apply the Python-checked rule (eq17, esys) between records (the energies it returns
+        are not needed)."""
         self.update()
+
+    def install_check(self, p):
+        """Add check_breakage to YADE's engine loop every p['eq17_every'] / p['esys_every'] steps when the
+        criterion is checked from Python; nothing for 'yade' (C++ only)."""
+        if self.criterion in PYTHON_CHECKED:
+            add_python_engine("bond_book", self, "check_breakage", int(p[PYTHON_CHECKED[self.criterion]]))
