@@ -1,10 +1,12 @@
 """Speed figures of the compression scene (`make bench`); prints, asserts nothing.
 
-    python analysis/benchmark.py --config config/config.yaml [--steps 3000]
+    python analysis/benchmark.py --config config/config.yaml [--steps 3000] [--sizes 0 1 2]
 
 1. Particle-steps per second of the compression scene at three sizes (one YADE thread), recording
    on (the default records per transit) and off (one record at the end): the recording overhead.
-2. The cost of the study's combined criterion (criterion eq17, checked from Python) against YADE's own.
+2. The cost of the criteria checked from Python against YADE's own (recording on): the study's Eq. 17
+   (eq17, every eq17_every steps) and ESyS-Particle's BrittleBeam rule (esys: forces in C++, moment terms
+   from Python every esys_every steps, and every step).
 3. Pipeline overhead of a finished default compression study: job wall time (Snakemake benchmark
    files) minus time inside YADE's stepping loop (records), i.e. start-up, packing load, bonding, I/O.
 Each run stops at a fixed step cap (`--steps`), taken from the sample's elastic start.
@@ -78,22 +80,33 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--config", default="config/config.yaml")
     parser.add_argument("--steps", type=int, default=3000)
+    parser.add_argument("--sizes", type=int, nargs="+", default=list(range(len(SIZES))),
+                        help="which of the three cylinders (0: ~200, 1: ~1,600 (the default study's), 2: ~5,500 particles)")
     args = parser.parse_args()
     with open(os.path.join(ROOT, args.config)) as f:
         config = yaml.safe_load(f)
     scene = config["uniaxial_compression"]
     with tempfile.TemporaryDirectory() as workdir:
         print("# compression scene, one YADE thread, fixed step cap", args.steps)
+        every = scene["esys_every"]
+        print(f"# criteria: eq17 every {scene['eq17_every']} steps, esys every {every} steps and every step; "
+              "cost = time per step against criterion yade with recording on")
         print(f"{'particles':>9} {'steps':>6} {'Mps/s rec on':>13} {'Mps/s rec off':>14} {'rec overhead':>13} "
-              f"{'Mps/s eq17':>11} {'eq17 cost':>10}")
-        for radius, height, rmin, rmax in SIZES:
+              f"{'Mps/s eq17':>11} {'eq17 cost':>10} {'Mps/s esys':>11} {'esys cost':>10} {'Mps/s esys@1':>13} "
+              f"{'esys@1 cost':>12}")
+        for radius, height, rmin, rmax in [SIZES[k] for k in args.sizes]:
             path = packing(workdir, radius, height, rmin, rmax)
             on = run(scene, path, workdir, args.steps)
             off = run(scene, path, workdir, args.steps, records_per_transit=1e-6)
             eq17 = run(scene, path, workdir, args.steps, criterion="eq17")
+            esys = run(scene, path, workdir, args.steps, criterion="esys")
+            esys1 = run(scene, path, workdir, args.steps, criterion="esys", esys_every=1)
+            cost = {name: 100 * (on["Mps_per_s"] / r["Mps_per_s"] - 1) for name, r in
+                    (("eq17", eq17), ("esys", esys), ("esys1", esys1))}
             print(f"{on['particles']:>9} {on['steps']:>6} {on['Mps_per_s']:>13.3f} {off['Mps_per_s']:>14.3f} "
                   f"{100 * (off['Mps_per_s'] / on['Mps_per_s'] - 1):>12.1f}% {eq17['Mps_per_s']:>11.3f} "
-                  f"{100 * (on['Mps_per_s'] / eq17['Mps_per_s'] - 1):>9.1f}%")
+                  f"{cost['eq17']:>9.1f}% {esys['Mps_per_s']:>11.3f} {cost['esys']:>9.1f}% "
+                  f"{esys1['Mps_per_s']:>13.3f} {cost['esys1']:>11.1f}%", flush=True)
     overhead = pipeline_overhead(os.path.join(ROOT, config["results_dir"]))
     print("\n# pipeline overhead of the finished default compression study")
     if len(overhead):
