@@ -5,6 +5,7 @@ from yade import utils
 from yade.minieigenHP import Vector3
 
 from dem.beam_law import beam_properties, beam_strengths
+from dem.breakage import bond_distance, esys_adhesions, esys_thresholds
 
 
 def is_bond(i):
@@ -36,13 +37,14 @@ def create_bonds(pairs=None):
     interaction_loop.geomDispatcher.functors[0].interactionDetectionFactor = 1.0
 
 
-def bond_packing(E, nu, cohesion, tan_angle, criterion, pairs=None):
+def bond_packing(E, nu, cohesion, tan_angle, criterion, pairs=None, esys_truncated=1.0):
     """Bond the packing and impose the beam law exactly on each bond.
 
     Must be called once the engines from `cohesive_engines` are in O.engines. The bonds are the listed
     `pairs` (the packer's bond list, see create_bonds) or, without a list, every pair within the
     detection range. Then per bond: beam stiffnesses (Eq. 19), strengths (Eq. 18 in forces), and the equilibrium
     penetration `unp` set to the present overlap so bonds across small gaps start stress-free.
+    The adhesions depend on `criterion` (yade, eq17, esys; `esys_truncated`: ESyS's `truncated`).
     Returns the number of bonds.
     """
     create_bonds(pairs)
@@ -62,8 +64,15 @@ def bond_packing(E, nu, cohesion, tan_angle, criterion, pairs=None):
             # YADE checks, every step in C++: tension -Fn > normalAdhesion; shear
             # |Fs| > shearAdhesion + Fn tan(phi) (Eq. 18 in forces). Moments never break a bond in 2023.02a.
             p.normalAdhesion, p.shearAdhesion = strength["Fr0"], strength["Fs0"]
+        elif criterion == "esys":
+            # ESyS's force-only rule is YADE's C++ test with ESyS's thresholds (exact, every step); the
+            # moment terms of its rule are checked from Python (BondBook). ESyS sizes the beam from the
+            # centre distance d0 at bonding, not R1+R2 (dem.breakage).
+            d0 = bond_distance(r1, r2, p.unp)
+            p.normalAdhesion, p.shearAdhesion = esys_adhesions(esys_thresholds(cohesion, tan_angle, d0),
+                                                               esys_truncated)
         else:
-            # Eq. 17 is checked from Python (Eq17Breaker); C++ must not break the bond first.
+            # Eq. 17 is checked from Python (BondBook); C++ must not break the bond first.
             p.normalAdhesion, p.shearAdhesion = 1e300, 1e300
         p.shearForce = Vector3(0, 0, 0)
         p.moment_bending = Vector3(0, 0, 0)
