@@ -123,7 +123,9 @@ def analyse(path):
         "study_rmin_m": rmin * p["study_rmax"] / rmax if twin else np.nan,
         "particles": int(a["particles"]),
         "bonds_initial": int(a["bonds_initial"]),
-        "bonds_per_particle": 2.0 * a["bonds_initial"] / a["particles"],
+        "coordination_number": 2.0 * a["bonds_initial"] / a["particles"],  # bonds per particle x 2
+        "packer": a["packing"].get("packer", "grown"),
+        "breaking_rule": p.get("criterion", "yade"),
         "solid_fraction": float(a["packing"]["solid_fraction"]),
         "Pmax_N": pmax,
         "d_c_m": d_c,

@@ -88,6 +88,7 @@ def analyse(path):
         "cohesion_Pa": p.get("cohesion_Pa"),
         "tan_angle": p.get("tan_angle"),
         "particles": a.get("particles"),
+        "breaking_rule": p.get("criterion", "yade"),
         "bonds_initial": a.get("bonds_initial"),
         "steps": a.get("steps"),
         "wall_seconds": a.get("wall_seconds"),

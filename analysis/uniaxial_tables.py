@@ -101,6 +101,7 @@ def micro_macro_table(results, macro_ref, broke_ref):
             "verdict": outcome_verdict(broke, study_broke),
             "status": r["status"],
             "stop_reason": r["stop_reason"],
+            "breaking_rule": r["breaking_rule"],
             "particles": r["particles"],
             "steps": r["steps"],
             "dt_s": r["dt"],
