@@ -94,7 +94,7 @@ stretching:                       # uniaxial stretching, study Section 4.4, Tabl
   friction: 0.6                   # NRotFrictionPrms dynamicMu
   viscosity: 1.0                  # LinDampingPrms viscosity (1/s): drag -viscosity m v on every free particle
   drag_bins: 16                   # radius bins of LinearDragEngine (drag ~ r there, ~ m here): each bin exact, a particle within 8 %
-  bond_detection_factor: 1.05     # pairs closer than 1.05 (R1+R2) are bonded: 3,531 bonds (2.47 per particle; study 2.71)
+  bond_detection_factor: 1.05     # grown packings only (GenGeo's own list: 9,349 bonds, 2.69 per particle; study 2.71)
   clamp_gap: 0.5                  # clamp layers: particles within 0.5 rmin of the faces y = 0 and y = ly
   dt_fraction: 0.5                # dt = fraction x min(Eq. 21, P-wave, network bound) ...
   allow_dt_above_bound: false
@@ -124,12 +124,14 @@ brazilian:                        # Brazilian disc test, study Section 4.3 and T
   plate_young_factor: 10.0        # plate Young's modulus / bond E: the study's normalK/youngsModulus (rigid plates)
   dt_fraction: 0.5                # dt = fraction x min(Eq. 21, P-wave, bonded-network bound)
   allow_dt_above_bound: false
-  velocity_over_c: 2.0e-3         # upper plate speed / sqrt(E/rho): about 25 wave transits of D to the peak
+  velocity_over_c: 4.0e-3         # upper plate speed / sqrt(E/rho): about 12 wave transits of D to the peak; 2e-3 on
+                                  # GenGeo discs (up to 12,601 particles) would put `make study` past 40 min, and the
+                                  # ladder of the grown discs had Pmax within 1.4 % of its finest rung at 4e-3 (3.4 % at 2e-3)
   ramp_transits: 10               # velocity ramp in P-wave transits of the diameter (a short ramp rings)
   records_per_transit: 10         # records per P-wave transit of the diameter (plate travel 2e-4 D)
   displacement_cap: 0.1           # stop at this plate travel / D if the disc has not split
   stop_drop_fraction: 0.2         # split: load below this fraction of its peak, after the ramp
-  bond_detection_factor: 1.05     # pairs closer than 1.05 (R1+R2) are bonded
+  bond_detection_factor: 1.05     # grown packings only: pairs closer than 1.05 (R1+R2) are bonded (GenGeo: its own list)
   criterion: yade                 # yade: YADE's force criterion (Eq. 18); eq17: the study's Eq. 17 from Python;
                                   # esys: ESyS-Particle 2.3.5's BrittleBeam rule (forces in C++, moments from Python)
   eq17_every: 10                  # steps between Eq. 17 checks when criterion = eq17
@@ -159,7 +161,7 @@ uniaxial_compression:
   records_per_transit: 2          # records per P-wave transit of the sample height
   strain_cap: 0.05                # the study's total platen travel: 2e6 steps x 5e-6 s x 2 x 0.5 mm/s / 0.2 m
   stop_drop_fraction: 0.3         # failure: stress below this fraction of the peak, after the peak
-  bond_detection_factor: 1.05     # pairs closer than 1.05 (R1+R2) are bonded
+  bond_detection_factor: 1.05     # grown packings only: pairs closer than 1.05 (R1+R2) are bonded (GenGeo: its own list)
   criterion: yade                 # yade: YADE's force criterion (Eq. 18); eq17: the study's Eq. 17 from Python;
                                   # esys: ESyS-Particle 2.3.5's BrittleBeam rule (forces in C++, moments from Python)
   eq17_every: 10                  # steps between Eq. 17 checks when criterion = eq17
@@ -185,7 +187,7 @@ calving:
     density: 940.0
     young_Pa: 1.0e+9              # the study's 1e6 x 1000: same E/(rho g L) as the study under g/1000
     poisson: 0.25
-    cohesion_Pa: 6.0e+5           # the study's 1e3 x 1000 would be 1e6 (the 9 m overhang holds); 6e5 breaks all three off
+    cohesion_Pa: 1.0e+6           # the study's 1e3 x 1000 (Table 13; docs/calving.md). On GenGeo slabs 6e5 (tuned for the grown slab) kept 0.2 % of the main body, 1e6 57 %, 1.5e6 91 % (h5_L10)
     tan_angle: 1.0
     friction: 0.4                 # contacts after breakage (the study's dynamicMu)
   water:
@@ -197,7 +199,7 @@ calving:
   damping: 0.0                    # the study's viscous damping 0.002 1/s is negligible; local damping would slow the fall
   dt_fraction: 0.5
   allow_dt_above_bound: false
-  bond_detection_factor: 1.05
+  bond_detection_factor: 1.05     # grown packings only (GenGeo: its own list)
   settle:                         # water settling under gravity before the ice is placed (cached rule)
     damping: 0.3                  # local damping, settling only
     kinetic_tolerance: 1.0e-7     # at rest: kinetic energy below this x m g H
@@ -288,5 +290,5 @@ stability:
     C1e8: {cohesion_Pa: 1.0e+8}
     C1e11: {cohesion_Pa: 1.0e+11}
     tan0: {tan_angle: 0.0}
-    vmax: {velocity_over_c: 2.0e-3, velocity_per_strength: 100.0}   # 10 x the compression cap (the Brazilian scene's v/c)
+    vmax: {velocity_over_c: 2.0e-3, velocity_per_strength: 100.0}   # 10 x the compression cap
   run_cases: all                  # or a list of case names
