@@ -124,9 +124,9 @@ brazilian:                        # Brazilian disc test, study Section 4.3 and T
   plate_young_factor: 10.0        # plate Young's modulus / bond E: the study's normalK/youngsModulus (rigid plates)
   dt_fraction: 0.5                # dt = fraction x min(Eq. 21, P-wave, bonded-network bound)
   allow_dt_above_bound: false
-  velocity_over_c: 4.0e-3         # upper plate speed / sqrt(E/rho): about 12 wave transits of D to the peak; 2e-3 on
-                                  # GenGeo discs (up to 12,601 particles) would put `make study` past 40 min, and the
-                                  # ladder of the grown discs had Pmax within 1.4 % of its finest rung at 4e-3 (3.4 % at 2e-3)
+  velocity_over_c: 2.0e-3         # upper plate speed / sqrt(E/rho): about 25 wave transits of D to the peak. 4e-3 is not
+                                  # quasi-static on GenGeo discs: the two plates' loads differ by 9-14 % before the first
+                                  # break (3-6 % at 2e-3; tests/test_brazilian.py asks for < 10 %)
   ramp_transits: 10               # velocity ramp in P-wave transits of the diameter (a short ramp rings)
   records_per_transit: 10         # records per P-wave transit of the diameter (plate travel 2e-4 D)
   displacement_cap: 0.1           # stop at this plate travel / D if the disc has not split

@@ -5,6 +5,7 @@ import pytest
 
 from analysis.config_check import ConfigError, validate_config
 from analysis.error_vs_runtime import add_errors
+from analysis.records import read_record
 from conftest import ROOT, default_config, snakemake
 
 LADDER = {"s": {"reference": "r0.5_dt0.25_v0.5", "base": "r1_dt0.5_v1", "tolerance": 0.05}}
@@ -79,7 +80,11 @@ def test_smoke_ladder_runs_every_rung_and_tabulates_error_and_cost(tmp_path):
     # finer radii give more particles; the dt fraction scales the time step of the same packing exactly
     assert young.loc["r1.25_dt0.5_v1", "particles"] < young.loc["r1_dt0.5_v1", "particles"] < \
         young.loc["r0.9_dt0.5_v1", "particles"]
-    assert young.loc["r1_dt0.9_v1", "dt_s"] / young.loc["r1_dt0.5_v1", "dt_s"] == pytest.approx(0.9 / 0.5, rel=1e-6)
+    # (from the records: the table prints dt to 4 significant digits)
+    dt = {rung: read_record(str(smoke_results / "runs" / "ladder" / "uniaxial_compression" / f"{rung}.h5")).attrs["dt"]
+          for rung in ("r1_dt0.9_v1", "r1_dt0.5_v1")}
+    assert dt["r1_dt0.9_v1"] / dt["r1_dt0.5_v1"] == pytest.approx(0.9 / 0.5, rel=1e-6)
+    assert young.loc["r1_dt0.9_v1", "dt_s"] == pytest.approx(dt["r1_dt0.9_v1"], rel=1e-3)
     assert young.loc["r1_dt0.5_v2", "loading_rate"] / young.loc["r1_dt0.5_v1", "loading_rate"] == pytest.approx(2.0)
     # cost comes from Snakemake's benchmark files; the error of every rung is a number
     assert (young.wall_s > 0).all() and (young.max_rss_mb > 0).all()

@@ -19,6 +19,13 @@ def test_ramped_time():
     assert los.ramped_time(0.25 * 2.0 / 2.0, 2.0, 1.0) == pytest.approx(0.5)
 
 
+def smoke_cylinder(smoke_results):
+    """The smoke study's compression cylinder (config/smoke.yaml: GenGeo, radius 10 mm, height 40 mm, seed 7)."""
+    paths = glob.glob(str(smoke_results / "packings" / "gengeo_cylinder_0.01x0.04_r0.001-0.002_s7_*.h5"))
+    assert len(paths) == 1, paths
+    return paths[0]
+
+
 def _capped_compression_records(smoke_results, tmp_path):
     """Finished default runs that reached the strain cap; without any, one made here on the smoke cylinder."""
     paths = sorted(glob.glob(os.path.join(ROOT, "results", "runs", "uniaxial_compression", "*.h5")))
@@ -28,8 +35,7 @@ def _capped_compression_records(smoke_results, tmp_path):
     params = dict(los.compression_params(default_config(), 200000), cohesion_Pa=1e13, strain_cap=2e-3)
     out = tmp_path / "capped.h5"  # unbreakable bonds: the run ends at the strain cap
     proc = run_yade(os.path.join(ROOT, "yade_scripts", "uniaxial_compression.py"), "--packing",
-                    smoke_results / "packings" / "cylinder_0.01x0.04_r0.001-0.002_s7.h5",
-                    "--params", json.dumps(params), "--out", out)
+                    smoke_cylinder(smoke_results), "--params", json.dumps(params), "--out", out)
     assert proc.returncode == 0, proc.stdout[-2000:]
     assert read_record(str(out)).attrs["stop_reason"].startswith("strain cap")
     return [str(out)]
@@ -58,7 +64,7 @@ def test_committed_tables_give_steps_for_every_scene(tmp_path):
 
 def test_gravity_switch_acts_on_the_compression_scene(tmp_path, smoke_results):
     """The `gravity` param (default 0: left out) pulls the sample down; without it nothing moves before loading."""
-    packing = str(smoke_results / "packings" / "cylinder_0.01x0.04_r0.001-0.002_s7.h5")
+    packing = smoke_cylinder(smoke_results)
     config = default_config()
     base = los.compression_params(config, 300)
     base.update(velocity_over_c=1e-12, velocity_per_strength=1e-12, records_per_transit=1e-6)  # no loading
