@@ -10,14 +10,15 @@ PYTHON ?= /usr/bin/python3
 SNAKEMAKE := $(VENV)/bin/snakemake
 CORES ?= 2
 CONFIG ?= config/config.yaml
-DEBIAN_PACKAGES := yade python3-gengeo python3-h5py python3-numpy python3-venv
+DEBIAN_PACKAGES := yade python3-gengeo esys-particle python3-h5py python3-numpy python3-venv
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
 .PHONY: study test bench tables ladder estimate lint install clean-runs
 
 install: $(VENV)/.installed .debian-installed
 
-# YADE scripts and GenGeo (python3-gengeo, the packer) run on Debian's system Python: Debian's python3 packages only.
+# YADE scripts, GenGeo (python3-gengeo, the packer) and ESyS-Particle 2.3.5 (esys-particle, esys_scripts/) run on
+# Debian's system Python: Debian's python3 packages only.
 .debian-installed:
 	@missing=""; for p in $(DEBIAN_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
 	if [ -n "$$missing" ]; then \
