@@ -25,6 +25,7 @@ include: "rules/ladder.smk"
 include: "rules/audit.smk"
 include: "rules/stability.smk"
 include: "rules/radius_ratio.smk"
+include: "rules/engine_comparison.smk"
 
 
 rule all:

@@ -259,6 +259,19 @@ radius_ratio:
   packings: [uniaxial_ratio3, uniaxial_cylinder, uniaxial_ratio5, uniaxial_ratio10]
   sets: [d2260_t07, d2260_t13, d940_t11]
 
+engine_comparison:
+  # The study's own engine beside YADE (issue 12; rules/engine_comparison.smk, `snakemake engine_comparison`, not
+  # in the default target): ESyS-Particle 2.3.5 (esys_scripts/) runs the compression scene on the same GenGeo
+  # .geo as the YADE run. The YADE records are those of rule uniaxial_compression_run (the packing of
+  # uniaxial_compression) and radius_ratio_run (any other packing).
+  packings: [uniaxial_cylinder, uniaxial_ratio10]   # GenGeo cylinders at Rmax/Rmin 3 and 10
+  sets: [d2260_t07, d2260_t04, d940_t11]            # breaks (C/E 1e-3); does not (C/E 0.1); tan(phi) = 0
+  esys:
+    workers: 1                    # ESyS worker processes (mpirun -np workers+1)
+    viscosity: 0.002              # LinDampingPrms and RotDampingPrms viscosity (1/s), the study's Section 4.2 value
+    static_mu: 0.6                # FrictionPrms staticMu, the study's (dynamicMu is uniaxial_compression.friction)
+    timeout_minutes: 60           # an ESyS job that has not ended by then is killed (a hung MPI job fails the rule)
+
 stability:
   # Numerical-stability sweep (issue 6; rules/stability.smk, docs/stability.md): short runs of the compression
   # scene, one per case and dt factor, dt = factor x min(Eq. 21, YADE P-wave estimate) of the case's material

@@ -379,6 +379,24 @@ properties:
       brazilian: {$ref: "#/definitions/ladder_scene"}
       stretching: {$ref: "#/definitions/ladder_scene"}
       calving: {$ref: "#/definitions/ladder_scene"}
+  engine_comparison:
+    # ESyS-Particle beside YADE (rules/engine_comparison.smk; `snakemake engine_comparison`). Names are checked
+    # against `packings` and the parameter sets when its target is requested.
+    type: object
+    additionalProperties: false
+    required: [packings, sets, esys]
+    properties:
+      packings: {type: array, items: {type: string}, minItems: 1, uniqueItems: true, description: GenGeo cylinders in packings}
+      sets: {type: array, items: {type: string}, minItems: 1, uniqueItems: true, description: set_id values}
+      esys:
+        type: object
+        additionalProperties: false
+        required: [workers, viscosity, static_mu, timeout_minutes]
+        properties:
+          workers: {type: integer, minimum: 1, maximum: 64}
+          viscosity: {type: number, minimum: 0}
+          static_mu: {type: number, minimum: 0}
+          timeout_minutes: {type: number, exclusiveMinimum: 0}
   radius_ratio:
     # Compression sets on GenGeo cylinders of several Rmax/Rmin (rules/radius_ratio.smk; `snakemake radius_ratio`).
     # Names are checked against `packings` and the parameter sets when its target is requested.

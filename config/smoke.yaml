@@ -67,6 +67,11 @@ ladder:                           # a tiny compression ladder (tests/test_error_
   scenes: [uniaxial_compression]
   uniaxial_compression: {run: d2260_t07, radius_scales: [1.25, 1.0, 0.9], dt_fractions: [0.5, 0.9], rate_factors: [1.0, 2.0], seeds: []}
 
+engine_comparison:                # ESyS beside YADE on the smoke cylinder (tests/test_esys_engine.py)
+  packings: [uniaxial_cylinder]
+  sets: [d2260_t07]
+  esys: {workers: 1, viscosity: 0.002, static_mu: 0.6, timeout_minutes: 5}
+
 stability:                        # a 2-run sweep on the smoke cylinder: one stable, one stopped by the watchdog
   run_cases: [stiff]
   dt_factors: [0.5, 2.0]

@@ -633,3 +633,82 @@ def radius_ratio_outputs():
         return []
     return ([f"{RESULTS}/tables/uniaxial_radius_ratio{part}.{ext}" for part in ("", "_runs") for ext in ("csv", "md")]
             + [f"{RESULTS}/figures/uniaxial_radius_ratio.png"])
+
+
+# ------------------------------------------------------------------------------------------------
+# Engine comparison (rules/engine_comparison.smk, issue 12): ESyS-Particle 2.3.5 runs of the compression scene
+# beside the YADE runs of the same case; `snakemake engine_comparison`, not in the default target.
+
+ENGINE = config.get("engine_comparison") or {}
+ESYS = shutil.which("esysparticle") or "esysparticle"
+# What the ESyS scene imports besides its own folder: plain-Python modules of yade_scripts/ and packing/.
+ESYS_SHARED = sorted(glob.glob(os.path.join(workflow.basedir, "esys_scripts", "*.py"))) + [
+    os.path.join(workflow.basedir, p) for p in ("yade_scripts/bounds.py", "yade_scripts/dem/records.py",
+                                               "yade_scripts/dem/stops.py", "yade_scripts/dem/packing_input.py",
+                                               "packing/gengeo_packing.py")]
+ESYS_SHARED = [os.path.relpath(p, workflow.basedir) for p in ESYS_SHARED]
+
+
+def engine_problems():
+    """Cross-key rules of the engine comparison, checked only when one of its jobs is requested."""
+    from analysis.config_check import load_parameter_sets
+
+    problems = []
+    packings = config.get("packings") or {}
+    for k, name in enumerate(ENGINE.get("packings", [])):
+        spec = resolved_packing(packings[name]) if name in packings else None
+        if spec is None:
+            problems.append(f"config key 'engine_comparison.packings[{k}]': {name!r} is not one of the packings")
+        elif spec["shape"] != "cylinder" or spec["packer"] != "gengeo":
+            problems.append(f"config key 'engine_comparison.packings[{k}]': {name!r} must be a GenGeo cylinder "
+                            "(ESyS reads its .geo)")
+    known = UNIAXIAL_SETS.index if scene_enabled("uniaxial_compression") else []
+    unknown = [s for s in ENGINE.get("sets", []) if s not in known]
+    if unknown:
+        problems.append(f"config key 'engine_comparison.sets': {unknown} are not sets of uniaxial_compression.sets "
+                        "(the YADE records come from its rules)")
+    return problems
+
+
+def engine_checked():
+    from analysis.config_check import ConfigError
+
+    problems = engine_problems()
+    if problems:
+        raise ConfigError("invalid configuration for `snakemake engine_comparison`:\n  " + "\n  ".join(problems))
+
+
+def esys_run_params(wildcards):
+    """The YADE compression run's own parameters (SI) on the packing, plus ESyS's settings (JSON)."""
+    from types import SimpleNamespace
+
+    engine_checked()
+    params = json.loads(uniaxial_run_params(SimpleNamespace(set_id=wildcards.set_id)))
+    esys = ENGINE["esys"]
+    params.update({"packing": wildcards.packing, "seed": config["packings"][wildcards.packing]["seed"],
+                   "esys_workers": esys["workers"], "esys_viscosity": esys["viscosity"],
+                   "esys_static_mu": esys["static_mu"]})
+    return json.dumps(params, sort_keys=True)
+
+
+def yade_engine_record(packing, set_id):
+    """The YADE record of the same case: rule uniaxial_compression_run's on its packing, else radius_ratio_run's."""
+    if packing == config["uniaxial_compression"]["packing"]:
+        return f"{RESULTS}/runs/uniaxial_compression/{set_id}.h5"
+    return f"{RESULTS}/runs/radius_ratio/{packing}/{set_id}.h5"
+
+
+def engine_cases():
+    return [(packing, set_id) for packing in ENGINE.get("packings", []) for set_id in ENGINE.get("sets", [])]
+
+
+def engine_esys_records():
+    return [f"{RESULTS}/runs/esys/uniaxial_compression/{p}/{s}.h5" for p, s in engine_cases()]
+
+
+def engine_yade_records():
+    return [yade_engine_record(p, s) for p, s in engine_cases()]
+
+
+def engine_outputs():
+    return [f"{RESULTS}/tables/engine_comparison.{ext}" for ext in ("csv", "md")] if engine_cases() else []

@@ -69,3 +69,36 @@ def test_esys_compression_scene_refuses_missing_packing(tmp_path):
                 "--out", tmp_path / "r.h5", timeout=60)
     assert proc.returncode != 0 and not (tmp_path / "r.h5").exists()
     assert time.time() - start < 20
+
+
+def test_smoke_engine_comparison(tmp_path):
+    """`snakemake engine_comparison` on the smoke cylinder: an ESyS record that analysis/uniaxial.py reads
+    unchanged, beside the YADE run of the same case, in one table with the study's numbers."""
+    sys.path.insert(0, ROOT)
+    from analysis import uniaxial
+    from analysis.records import read_record
+    import pandas as pd
+
+    results = tmp_path / "results"
+    start = time.time()
+    snakemake("engine_comparison", "--profile", "profiles/default", "--cores", "2", "--configfile",
+              "config/smoke.yaml", "--config", f"results_dir={results}", timeout=300)
+    elapsed = time.time() - start
+    esys_record = results / "runs" / "esys" / "uniaxial_compression" / "uniaxial_cylinder" / "d2260_t07.h5"
+    record = read_record(str(esys_record))
+    assert record.attrs["engine"] == "esys-particle" and record.attrs["engine_version"].startswith("2.3.5")
+    assert record.attrs["status"] == "ok" and record.attrs["stop_reason"].startswith("failure")
+    for name in record.attrs["series_not_given"]:
+        assert record.series[name].isna().all()
+    assert record.series.bonds_intact.iloc[0] == record.attrs["bonds_initial"]
+    result = uniaxial.analyse(str(esys_record))
+    assert np.isfinite(result["macro_young_Pa"]) and result["broke"]
+    table = pd.read_csv(results / "tables" / "engine_comparison.csv")
+    value = lambda quantity, column: float(table[table.quantity == quantity].iloc[0][column])  # noqa: E731
+    young = "macro E / micro E"
+    assert np.isfinite(value(young, "esys")) and np.isfinite(value(young, "yade"))
+    assert value(young, "study") == pytest.approx(4.93)
+    tutorial = "macro E / micro E, stress (F_bottom - F_top)/A (ESyS tutorial)"
+    assert value(tutorial, "esys") == pytest.approx(2.0 * value(young, "esys"), rel=1e-6)  # sum = twice the mean
+    assert table[table.quantity == "broke"].iloc[0].esys in (True, "True")
+    assert elapsed < 120, f"smoke engine comparison took {elapsed:.0f} s"
