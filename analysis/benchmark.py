@@ -10,7 +10,8 @@
 3. Pipeline overhead of a finished default compression study: job wall time (Snakemake benchmark
    files) minus time inside YADE's stepping loop (records), i.e. start-up, packing load, bonding, I/O.
 Each run stops at a fixed step cap (`--steps`), taken from the sample's elastic start.
-Other scenes add their figures through their own scripts (e.g. analysis/bench_stretching.py).
+Other scenes add their figures through their own scripts (e.g. analysis/bench_stretching.py); ESyS-Particle
+beside YADE on the same GenGeo cylinder: analysis/bench_esys.py.
 """
 import argparse
 import glob
@@ -117,7 +118,7 @@ def main():
               f"= {100 * (total_job - total_loop) / total_job:.1f} % ({(total_job - total_loop) / len(overhead):.2f} s per job)")
     else:
         print("no finished compression runs under", config["results_dir"], "- run `make study` first")
-    for extra in ("analysis/bench_stretching.py",):
+    for extra in ("analysis/bench_stretching.py", "analysis/bench_esys.py"):
         if os.path.exists(os.path.join(ROOT, extra)):
             print(f"\n# {extra}")
             sys.stdout.flush()
