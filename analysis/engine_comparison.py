@@ -16,7 +16,7 @@ over one area: ESyS's from its own series `stress_bottom_minus_top`, YADE's as t
 Verdicts (AGREE: relative tolerance between two numbers):
 - ESyS and YADE agree and both differ from the study: "the study's number is not reproduced by its own engine
   either";
-- both agree with the study: "reproduced by both engines";
+- both agree with the study: "reproduced by both engines"; one does and the other not: "borderline";
 - ESyS and YADE differ: the laws in which the two codes' scenes differ are named (LAW_DIFFERENCES; read from
   ESyS-Particle 2.3.5's source and the YADE scene), with the ESyS/YADE ratio.
 """
@@ -68,7 +68,10 @@ def numeric_verdict(study, esys, yade, laws=LAW_DIFFERENCES):
         return "ESyS and YADE agree; no study value"
     if close(esys, study) and close(yade, study):
         return "reproduced by both engines"
-    return "the study's number is not reproduced by its own engine either"
+    if not close(esys, study) and not close(yade, study):
+        return "the study's number is not reproduced by its own engine either"
+    return (f"ESyS and YADE agree; borderline against the study (ESyS/study = {esys / study:.3g}, "
+            f"YADE/study = {yade / study:.3g}, tolerance {AGREE:.0%})")
 
 
 def outcome_verdict(study, esys, yade, laws):

@@ -29,7 +29,7 @@ rule esys_uniaxial_compression_run:
     resources:
         **resources_for("uniaxial_compression_run"),
     shell:
-        "timeout {params.timeout}m mpirun --allow-run-as-root --oversubscribe -np {params.np} {params.esys}"
+        "timeout --kill-after=30 {params.timeout}m mpirun --allow-run-as-root --oversubscribe -np {params.np} {params.esys}"
         " {input.scene} --packing {input.packing} --params {params.run:q} --out {output.record} > {log} 2>&1"
 
 

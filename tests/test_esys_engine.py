@@ -5,6 +5,7 @@ fails the test instead of blocking the suite.
 """
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -22,12 +23,21 @@ ESYS = shutil.which("esysparticle")
 
 
 def esys(script, *args, workers=1, timeout=120, cwd=None):
-    """mpirun ... -np workers+1 esysparticle script args; the CompletedProcess (stdout+stderr)."""
+    """mpirun ... -np workers+1 esysparticle script args; the CompletedProcess (stdout+stderr).
+
+    On timeout the whole process group is killed: killing mpirun alone leaves its ESyS workers running."""
     if ESYS is None or shutil.which("mpirun") is None:
         pytest.fail("esysparticle/mpirun not installed: run `make test`, which installs esys-particle")
-    return subprocess.run(["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(workers + 1), ESYS,
-                           script, *map(str, args)], cwd=cwd or ROOT, stdout=subprocess.PIPE,
-                          stderr=subprocess.STDOUT, text=True, timeout=timeout)
+    cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(workers + 1), ESYS, script, *map(str, args)]
+    proc = subprocess.Popen(cmd, cwd=cwd or ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                            start_new_session=True)
+    try:
+        out, _ = proc.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.communicate()
+        raise
+    return subprocess.CompletedProcess(cmd, proc.returncode, out)
 
 
 def test_brittle_beam_bond_in_pure_tension(tmp_path):
