@@ -13,7 +13,7 @@ CONFIG ?= config/config.yaml
 DEBIAN_PACKAGES := yade python3-gengeo esys-particle python3-h5py python3-numpy python3-venv
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: study test bench tables ladder estimate lint install clean-runs
+.PHONY: study test bench tables ladder engine estimate lint install clean-runs
 
 install: $(VENV)/.installed .debian-installed
 
@@ -45,6 +45,10 @@ bench: install
 # Error against run time: every scene's resolution ladder (results/tables/error_vs_runtime*.csv, README.md)
 ladder: install
 	$(SNAKEMAKE) --profile profiles/default --configfile $(CONFIG) --cores $(CORES) ladder
+
+# ESyS-Particle 2.3.5 beside YADE (results/tables/engine_comparison.csv|md; docs/engine_comparison.md)
+engine: install
+	$(SNAKEMAKE) --profile profiles/default --configfile $(CONFIG) --cores $(CORES) engine_comparison
 
 # Rebuild every table and figure from finished records only (no simulation is rerun).
 tables: install
