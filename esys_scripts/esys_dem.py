@@ -10,8 +10,7 @@ Traps met here (docs of issue 12; /work/shared/notes/esys_gengeo_examples/README
 - any sim.* call after sim.run() hangs (run() shuts the workers down): scenes step with sim.runTimeStep()
   in a Python loop and end with sim.exit();
 - any Python exception in the master after LsmMpi() hangs the job: `run_guarded` catches it, calls
-  sim.exit() and exits non-zero. An exception at import time, outside run_guarded, hung the job here too
-  (the workers wait for a master that is gone; mpirun does not end): the rules run ESyS under `timeout`;
+  sim.exit() and exits non-zero;
 - a Runnable passed as a temporary is garbage-collected and segfaults: scenes use no Runnables (the loop
   moves the walls itself);
 - field savers append to an existing file: `FieldSums` deletes its files first;
@@ -35,9 +34,8 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
-# appended, not prepended: yade_scripts/ has scene scripts of the same names as esys_scripts/ (uniaxial_compression)
-sys.path.append(os.path.join(ROOT, "yade_scripts"))  # bounds.py and dem/records.py, dem/stops.py (no YADE)
-sys.path.append(os.path.join(ROOT, "packing"))       # gengeo_packing.read_geo
+sys.path.insert(0, os.path.join(ROOT, "yade_scripts"))  # bounds.py and dem/records.py, dem/stops.py (no YADE)
+sys.path.insert(0, os.path.join(ROOT, "packing"))       # gengeo_packing.read_geo
 from bounds import eq21_bound, pwave_bound  # noqa: E402,F401
 from dem.records import Record  # noqa: E402,F401
 from dem.stops import PeakDrop  # noqa: E402,F401
@@ -60,21 +58,6 @@ class ModelUnits:
         return (f"model units: length {L:g} m, force 1 N, time 1 s; mass {1 / L:g} kg, stress {1 / L ** 2:g} Pa, "
                 f"energy {L:g} J, density {1 / L ** 4:g} kg/m^3. youngsModulus, cohesion and NRotElasticWall "
                 f"normalK = SI value x L^2, density x L^4, velocity / L; series converted back to SI")
-
-
-def parse_args():
-    """The scenes' command line: --packing (GenGeo .h5, its .geo beside it), --params (JSON file or string, the
-    YADE rule's SI parameters plus esys_*), --out (the record)."""
-    import argparse
-    import json
-
-    parser = argparse.ArgumentParser()
-    parser.add_argument("--packing", required=True, help="GenGeo packing .h5 (its .geo beside it)")
-    parser.add_argument("--params", required=True, help="JSON file or string (the YADE rule's, SI)")
-    parser.add_argument("--out", required=True)
-    args = parser.parse_args()
-    text = args.params
-    return args, json.loads(open(text).read() if os.path.exists(text) else text)
 
 
 def esys_version():
@@ -143,32 +126,31 @@ def log(message):
     print(time.strftime("[%H:%M:%S] ") + message, flush=True)
 
 
-class MovingWalls:
-    """Walls moved along one axis at constant speeds, ramped linearly over `ramp_time` (the YADE scenes'
-    VelocityRamp); the loop calls `advance()` before every sim.runTimeStep() (no Runnable: see the module)."""
+class Platens:
+    """Two walls closing at +-speed along z, ramped linearly over `ramp_time` (the YADE scene's VelocityRamp)."""
 
-    def __init__(self, sim, speeds, axis, ramp_time, dt):
+    def __init__(self, sim, bottom, top, speed, ramp_time, dt):
         from esys.lsm.util import Vec3
         self.Vec3 = Vec3
-        self.sim, self.speeds, self.axis = sim, dict(speeds), axis
-        self.ramp_time, self.dt = ramp_time, dt
+        self.sim, self.bottom, self.top = sim, bottom, top
+        self.speed, self.ramp_time, self.dt = speed, ramp_time, dt
         self.time = 0.0
 
     def advance(self):
+        """Move both walls by this step's displacement (call before sim.runTimeStep())."""
         factor = min(1.0, self.time / self.ramp_time) if self.ramp_time > 0 else 1.0
-        for wall, speed in self.speeds.items():
-            move = [0.0, 0.0, 0.0]
-            move[self.axis] = factor * speed * self.dt
-            self.sim.moveWallBy(wall, self.Vec3(*move))
+        dz = factor * self.speed * self.dt
+        self.sim.moveWallBy(self.bottom, self.Vec3(0, 0, dz))
+        self.sim.moveWallBy(self.top, self.Vec3(0, 0, -dz))
         self.time += self.dt
 
-    def position(self, wall):
-        return self.sim.getWallPosition(wall)[self.axis]
+    def z(self):
+        return self.sim.getWallPosition(self.bottom)[2], self.sim.getWallPosition(self.top)[2]
 
-    def force(self, wall):
-        """getWallForce along the axis: the force of the wall on the particles (measured: a wall pressing
-        on the sample reports a force pointing into it)."""
-        return self.sim.getWallForce(wall)[self.axis]
+    def forces_z(self):
+        """z forces of the bottom and top walls on the particles (getWallForce; bottom > 0, top < 0 in
+        compression, measured in this scene)."""
+        return self.sim.getWallForce(self.bottom)[2], self.sim.getWallForce(self.top)[2]
 
 
 class FieldSums:

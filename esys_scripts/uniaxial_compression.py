@@ -30,6 +30,8 @@ stress (getWallForce), W_external (platen work, trapezoid between records). ESyS
 wall-contact or released-bond energy series: E_damping, E_walls, E_released are NaN; E_friction is NaN
 (ESyS's dissipated_energy is per step, not the cumulative YADE term); E_gravity is 0 (no gravity).
 """
+import argparse
+import json
 import math
 import os
 import shutil
@@ -39,8 +41,8 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
 import numpy as np  # noqa: E402
 
-from esys_dem import (FieldSums, ModelUnits, MovingWalls, PeakDrop, Record, beam_network_time_step,  # noqa: E402
-                      eq21_bound, geo_packing, log, parse_args, provenance, pwave_bound, run_guarded)
+from esys_dem import (FieldSums, ModelUnits, PeakDrop, Platens, Record, beam_network_time_step,  # noqa: E402
+                      eq21_bound, geo_packing, log, provenance, pwave_bound, run_guarded)
 
 SERIES = ["step", "time", "strain_axial", "strain_axial_gauge", "strain_diametral", "stress_axial",
           "bonds_intact", "E_normal", "E_shear", "E_bending", "E_twisting", "E_contacts", "Ek_linear",
@@ -52,6 +54,16 @@ FIELDS = {  # record column: (interaction group or None for particles, ESyS fiel
     "E_twisting": ("pp_bonds", "e_pot_twist"), "E_contacts": ("friction", "potential_energy"),
     "Ek_linear": (None, "e_kin_linear"), "Ek_rotational": (None, "e_kin_rot"),
 }
+
+
+def parse():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--packing", required=True, help="GenGeo packing .h5 (its .geo beside it)")
+    parser.add_argument("--params", required=True, help="JSON file or string (the YADE rule's, SI)")
+    parser.add_argument("--out", required=True)
+    args = parser.parse_args()
+    text = args.params
+    return args, json.loads(open(text).read() if os.path.exists(text) else text)
 
 
 def gauge_zones(z0, xy_radius, z_low, height, rmax, radius):
@@ -67,9 +79,11 @@ def gauge_zones(z0, xy_radius, z_low, height, rmax, radius):
 def main(session):
     from esys.lsm import (BrittleBeamPrms, FrictionPrms, LinDampingPrms, NRotElasticWallPrms, RotDampingPrms)
     from esys.lsm.util import BoundingBox, Vec3
-    from dem.packing_input import load_packing  # yade_scripts/ is on the path (esys_dem)
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0]))),
+                                    "yade_scripts"))
+    from dem.packing_input import load_packing
 
-    args, p = parse_args()
+    args, p = parse()
     wall_start = time.time()
     _, _, packing = load_packing(args.packing)
     if packing.get("packer") != "gengeo":
@@ -143,7 +157,7 @@ def main(session):
             fields.particle(column, field)
         else:
             fields.interaction(column, group, field)
-    platens = MovingWalls(sim, {"bottom": speed, "top": -speed}, 2, ramp_time, dt)
+    platens = Platens(sim, "bottom", "top", speed, ramp_time, dt)
 
     xy = np.hypot(pos[:, 0], pos[:, 1])
     lower, upper, mantle = gauge_zones(pos[:, 2], xy, z_low, height, rmax, radius)
@@ -167,8 +181,8 @@ def main(session):
 
     def sample(step):
         xyz = positions()
-        zb, zt = platens.position("bottom"), platens.position("top")
-        fb, ft = platens.force("bottom"), platens.force("top")
+        zb, zt = platens.z()
+        fb, ft = platens.forces_z()
         gap = zt - zb
         if work["last"] is not None:  # work of the platens on the sample: trapezoid between records
             (zb0, zt0, fb0, ft0) = work["last"]
