@@ -109,9 +109,15 @@ def packing_scene(name):
     return ""
 
 
+def tabled_packings():
+    """The packings the enabled scenes run on (others in `packings:`, e.g. the radius-ratio cylinders or the
+    defaults a smaller config leaves in place, are not built for the table)."""
+    return [name for name in config["packings"] if packing_scene(name) and scene_enabled(packing_scene(name))]
+
+
 def packings_table_params(wildcards=None):
     """[config name, scene] of every packing the table lists, in the order of the rule's inputs (JSON)."""
-    return json.dumps([[name, packing_scene(name)] for name in config["packings"]])
+    return json.dumps([[name, packing_scene(name)] for name in tabled_packings()])
 
 
 # ------------------------------------------------------------------------------------------------

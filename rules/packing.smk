@@ -51,9 +51,9 @@ rule packing:
 
 
 rule packings_table:
-    # Every packing of the config: packer, counts, bonds, solid fraction, radius quantiles, time, the study's count.
+    # Every packing the scenes run on: packer, counts, bonds, solid fraction, radius quantiles, time, the study's count.
     input:
-        packings=[packing_file(name) for name in config["packings"]],
+        packings=[packing_file(name) for name in tabled_packings()],
         code=["analysis/packings_table.py", "analysis/tables.py"],
     output:
         table=f"{RESULTS}/tables/packings.csv",
