@@ -56,7 +56,7 @@ def runs_table(paths, macro_ref):
 
 def summary_table(runs, study_median):
     rows = []
-    for ratio, group in runs.groupby("radius_ratio"):
+    for (ratio, packing), group in runs.groupby(["radius_ratio", "packing"]):
         mean = group.macro_over_micro_young.mean()
         doubled = group.macro_over_micro_young_two_walls.mean()
         if abs(mean / study_median - 1.0) <= AGREEMENT:
@@ -66,7 +66,7 @@ def summary_table(runs, study_median):
         else:
             verdict = "not reproduced"
         rows.append({
-            "radius_ratio": ratio, "sets": len(group), "particles": int(group.particles.iloc[0]),
+            "radius_ratio": ratio, "packing": packing, "sets": len(group), "particles": int(group.particles.iloc[0]),
             "bonds_per_particle": group.bonds_per_particle.iloc[0],
             "macro_over_micro_young_mean": mean,
             "macro_over_micro_young_spread": group.macro_over_micro_young.max() - group.macro_over_micro_young.min(),

@@ -111,7 +111,10 @@ stretching:                       # uniaxial stretching, study Section 4.4, Tabl
   classifier: {window: 0.05, main_drop: 0.5, burst: 0.3, pre_peak: 0.2, noise: 0.15}   # analysis/stretching.py
 
 brazilian:                        # Brazilian disc test, study Section 4.3 and Table 8 (docs/brazilian.md)
-  packings: [brazilian_g200, brazilian_g250, brazilian_g333, brazilian_g500, brazilian_g741]   # one run each
+  # One run each. brazilian_g741 (Rmax/Rmin 7.41, the study's largest: 12,601 GenGeo particles, dt set by Rmin 67.5 um)
+  # is left out of the default: it alone would take about as long as the rest of `make study` (some 50,000 steps
+  # at about 25 ms each on a free core). Add it here to run the study's full range.
+  packings: [brazilian_g200, brazilian_g250, brazilian_g333, brazilian_g500]
   study_rmax: 2.0e-4              # the study's fixed Rmax (m); tables give each run's Rmin at the study's scale
   units: {young_to_Pa: 1.0e+6, cohesion_to_Pa: 1.0e+6}   # Table 8 youngsModulus and cohesion read in MPa
   young: 1.0e+5                   # Table 8 BrittleBeamPrms youngsModulus (MPa)

@@ -49,6 +49,10 @@ packings:
   # Stretching (Section 4.4) already runs at the study's size in config.yaml (plate 10 x 10 x 1 mm,
   # radii 0.1-0.3 mm): no entry here.
 
+brazilian:
+  # the study's whole Rmax/Rmin range 2-7.41 (the default leaves 7.41 out for time)
+  packings: [brazilian_g200, brazilian_g250, brazilian_g333, brazilian_g500, brazilian_g741]
+
 uniaxial_compression:
   # The study ran 2e6 steps of 5e-6 s; the time step here is set by the bonded network (much smaller
   # at a radius ratio of 10), so the step cap is raised to let every set reach failure or the strain cap.
