@@ -24,7 +24,6 @@ N/L^2 = 1/L^2 Pa (MPa), energy N L = L J (mJ), density (1/L kg)/L^3 = rho_SI L^4
 """
 import math
 import os
-import socket
 import subprocess
 import sys
 import time
@@ -39,6 +38,7 @@ sys.path.insert(0, os.path.join(ROOT, "packing"))       # gengeo_packing.read_ge
 from bounds import eq21_bound, pwave_bound  # noqa: E402,F401
 from dem.records import Record  # noqa: E402,F401
 from dem.stops import PeakDrop  # noqa: E402,F401
+from dem.provenance import run_provenance  # noqa: E402  (plain Python: YADE is imported only by dem.provenance.provenance)
 from gengeo_packing import read_geo  # noqa: E402,F401
 
 
@@ -71,21 +71,8 @@ def esys_version():
 
 def provenance(params, timestep, workers, extra=None):
     """Attributes stored with every ESyS record (the YADE records' keys where they mean the same)."""
-    attrs = {
-        "params": params,
-        "seed": params.get("seed", -1),
-        "engine": "esys-particle",
-        "engine_version": esys_version(),
-        "esys_workers": workers,
-        "threads": workers,
-        "host": socket.gethostname(),
-        "python": sys.version.split()[0],
-        "script": os.path.basename(sys.argv[0]),
-        "started_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
-    }
-    attrs.update(timestep)
-    attrs.update(extra or {})
-    return attrs
+    return run_provenance(params, timestep, dict({"engine": "esys-particle", "engine_version": esys_version(),
+                                                  "esys_workers": workers, "threads": workers}, **(extra or {})))
 
 
 class Session:

@@ -1,21 +1,19 @@
 """The attributes stored with every record: parameters, seed, versions, host, time step.
+
+`run_provenance` is what every record stores whatever the engine (plain Python: the ESyS-Particle scripts in
+esys_scripts/ use it too); `provenance` adds YADE's version and thread count.
 """
 import os
 import socket
 import sys
 import time
 
-from yade import *  # noqa: F401,F403  (O, CohFrictPhys, engines... live in yade's namespace)
-import yade.config
 
-
-def provenance(params, timestep, extra=None):
-    """Attributes stored with every record."""
+def run_provenance(params, timestep, extra=None):
+    """Parameters, seed, host, Python, script, start time, the time step and `extra`."""
     attrs = {
         "params": params,
         "seed": params.get("seed", -1),
-        "yade_version": yade.config.version,
-        "threads": O.numThreads,
         "host": socket.gethostname(),
         "python": sys.version.split()[0],
         "script": os.path.basename(sys.argv[0]),
@@ -24,3 +22,12 @@ def provenance(params, timestep, extra=None):
     attrs.update(timestep)
     attrs.update(extra or {})
     return attrs
+
+
+def provenance(params, timestep, extra=None):
+    """Attributes stored with every YADE record."""
+    import yade.config
+    from yade import Omega
+
+    return run_provenance(params, timestep, dict({"yade_version": yade.config.version,
+                                                  "threads": Omega().numThreads}, **(extra or {})))
