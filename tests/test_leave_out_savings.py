@@ -19,6 +19,9 @@ def test_ramped_time():
     assert los.ramped_time(0.25 * 2.0 / 2.0, 2.0, 1.0) == pytest.approx(0.5)
 
 
+RAMP_EVERY = 10  # yade_scripts/uniaxial_compression.py: add_python_engine("ramp", ramp, "apply", 10)
+
+
 def smoke_cylinder(smoke_results):
     """The smoke study's compression cylinder (config/smoke.yaml: GenGeo, radius 10 mm, height 40 mm, seed 7)."""
     paths = glob.glob(str(smoke_results / "packings" / "gengeo_cylinder_0.01x0.04_r0.001-0.002_s7_*.h5"))
@@ -46,8 +49,9 @@ def test_steps_to_the_strain_cap_match_the_runs_that_reached_it(smoke_results, t
     study = los.study_settings(os.path.join(ROOT, "reference"))
     for path, row in zip(records, los.compression_steps(records, study)):
         chunk = read_record(path).attrs["record_every"]
-        # the run stops at the first record past the cap: at most one record interval later
-        assert 0 <= row["steps"] - row["steps_to_study_end"] <= chunk + 1
+        # the run stops at the first record past the cap: at most one record interval later, plus the lag of the
+        # platens behind the analytic ramp (the scene's ramp engine sets their speed every RAMP_EVERY steps)
+        assert 0 <= row["steps"] - row["steps_to_study_end"] <= chunk + 1 + RAMP_EVERY
 
 
 def test_committed_tables_give_steps_for_every_scene(tmp_path):
