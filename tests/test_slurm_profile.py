@@ -3,7 +3,7 @@
 Checks that every job went through Slurm (job ids from the plugin's job logs, each job COMPLETED in
 squeue or, failing that, in the slurmctld log) and that every table is identical in content to the local run
 of the same config (`smoke_results`): every cell the same string, except the columns that time the run
-itself (RUN_COST_COLUMNS: wall_seconds, cpu_s). The cluster is brought up here and down again, also on failure;
+itself (RUN_COST_COLUMNS: wall_seconds, cpu_s, packing_seconds). The cluster is brought up here and down again, also on failure;
 a cluster that was already up before the test is left running.
 
 Skipped only where the daemons cannot run: not root, or neither the packages nor apt-get.
@@ -75,7 +75,7 @@ def _job_state(job_id):
 
 # Columns that time the run rather than give its result (wall clock, CPU time of a job): left out of the
 # comparison. Everything else must be the same string in both runs.
-RUN_COST_COLUMNS = {"wall_seconds", "cpu_s", "cpu_seconds"}
+RUN_COST_COLUMNS = {"wall_seconds", "cpu_s", "cpu_seconds", "packing_seconds"}
 
 
 def _table(path):
