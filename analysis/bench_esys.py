@@ -2,12 +2,14 @@
 compression scene (BrittleBeam bonds in both codes) on the same GenGeo cylinder, ESyS on one and two workers, YADE
 on one and two threads, and the ratios ESyS/YADE; prints, asserts nothing.
 
-    python analysis/bench_esys.py [--config config/config.yaml] [--steps 2000]
+    python analysis/bench_esys.py [--config config/config.yaml] [--steps 10000] [--packing NAME]
 
-The packing is the config's `uniaxial_compression.packing` (a GenGeo cylinder), made with packing/gengeo_packing.py
+The packing is the config's `uniaxial_compression.packing` (a GenGeo cylinder) or NAME of its `packings`, made with packing/gengeo_packing.py
 under results/benchmarks/packings/ if missing. Both engines run the scene with strong bonds (elastic throughout)
 for a fixed number of steps; the rate is particles x steps / the stepping loop's seconds of each record.
-ESyS with two workers splits the cylinder along its axis (mpiDimList [1, 1, 2]).
+ESyS with two workers splits the cylinder along its axis (mpiDimList [1, 1, 2]). ESyS runs through
+esys_scripts/launch.py, as in the workflow: W workers on W cores, the master sharing the first (its MPI wait
+yields instead of spinning), so "1 worker" and "1 thread" both mean one core.
 """
 import argparse
 import json
@@ -26,10 +28,11 @@ SET = {"set_id": "bench", "density": 2260.0, "young_Pa": 1e11, "poisson": 0.25, 
        "tan_angle": 1.0, "seed": 1}  # strong bonds: elastic throughout the capped run
 
 
-def gengeo_packing(config):
-    spec = config["packings"][config["uniaxial_compression"]["packing"]]
+def gengeo_packing(config, name):
+    spec = config["packings"][name]
     g = {**config["gengeo"]["defaults"], **spec.get("gengeo", {})}
-    name = f"esys_bench_{'x'.join(map(str, spec['dims']))}_{spec['radius_range'][0]}-{spec['radius_range'][1]}"
+    name = (f"esys_bench_{'x'.join(map(str, spec['dims']))}_{spec['radius_range'][0]}-{spec['radius_range'][1]}"
+            f"_s{spec['seed']}_f{g['insert_fails']}")
     path = os.path.join(ROOT, "results", "benchmarks", "packings", name + ".h5")
     if not os.path.exists(path):
         os.makedirs(os.path.dirname(path), exist_ok=True)
@@ -60,19 +63,20 @@ def rate(out):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--config", default="config/config.yaml")
-    parser.add_argument("--steps", type=int, default=2000)
+    parser.add_argument("--steps", type=int, default=10000)
+    parser.add_argument("--packing", help="a GenGeo cylinder of the config's packings (default: the compression's)")
     args = parser.parse_args()
     with open(os.path.join(ROOT, args.config)) as f:
         config = yaml.safe_load(f)
-    packing = gengeo_packing(config)
+    packing = gengeo_packing(config, args.packing or config["uniaxial_compression"]["packing"])
     print(f"# compression scene on {os.path.basename(packing)}, {args.steps} steps, Mps/s = 1e6 particle-steps/s")
     print(f"{'engine':>14} {'particles':>9} {'steps':>6} {'Mps/s':>7}")
     with tempfile.TemporaryDirectory() as work:
         results = {}
         for workers in (1, 2):
             out = os.path.join(work, f"esys{workers}.h5")
-            cmd = ["timeout", "1800", "mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(workers + 1),
-                   "esysparticle", "esys_scripts/uniaxial_compression.py", "--packing", packing,
+            cmd = [sys.executable, "esys_scripts/launch.py", "--workers", str(workers), "--timeout-minutes", "30",
+                   "esys_scripts/uniaxial_compression.py", "--packing", packing,
                    "--params", params(config, args.steps, workers), "--out", out]
             proc = subprocess.run(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
             if proc.returncode != 0:

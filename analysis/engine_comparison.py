@@ -30,6 +30,7 @@ Verdicts (AGREE: relative tolerance between two numbers):
 """
 import argparse
 import json
+import os
 
 import numpy as np
 
@@ -263,6 +264,35 @@ def stretching_rows(esys_paths, yade_paths, reference, young_fit):
     return rows
 
 
+LAW_MARKERS = ("; laws that differ: ", "; what differs: ")
+
+
+def markdown(table):
+    """The table for reading: one column per engine, the verdicts short, each list of differing laws once as a note."""
+    notes, lines = [], []
+
+    def short(verdict):
+        for marker in LAW_MARKERS:
+            if marker in verdict:
+                head, laws = verdict.split(marker, 1)
+                laws = marker.strip("; ") + " " + laws
+                if laws not in notes:
+                    notes.append(laws)
+                return f"{head} [{notes.index(laws) + 1}]"
+        return verdict
+
+    frame = table.assign(case=table.packing + " " + table.set_id.astype(str),
+                         verdict=table.verdict.map(short))
+    frame = frame[["case", "quantity", "study", "esys", "yade", "esys_over_yade", "verdict"]].rename(
+        columns={"esys": "ESyS", "yade": "YADE", "esys_over_yade": "ESyS/YADE"})
+    lines.append(frame.to_markdown(index=False, floatfmt=".4g"))
+    lines.append("")
+    lines += [f"[{k}] {note}" for k, note in enumerate(notes, 1)]
+    lines.append("")
+    lines.append("Full rows (ratios to the study, statuses, particles, steps, wall seconds): the CSV beside this file.")
+    return "\n".join(lines) + "\n"
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--esys", nargs="*", default=[], help="ESyS compression records")
@@ -283,7 +313,11 @@ def main():
     rows += brazilian_rows(a.brazilian_esys, a.brazilian_yade)
     rows += stretching_rows(a.stretching_esys, a.stretching_yade, a.reference, tuple(json.loads(a.young_fit)))
     table = pd.DataFrame(rows, columns=COLUMNS)
-    write_table(table, a.csv, a.md)
+    write_table(table, a.csv)
+    tmp = a.md + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(markdown(table))
+    os.replace(tmp, a.md)
     with_ratio = table[["packing", "set_id", "quantity", "study", "esys", "yade", "verdict"]]
     print(with_ratio.to_string(max_colwidth=70))
 

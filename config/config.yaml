@@ -278,8 +278,9 @@ engine_comparison:
     - [uniaxial_cylinder, d2260_t07]  # GenGeo cylinder at Rmax/Rmin 3
     - [uniaxial_cylinder, d2260_t04]
     - [uniaxial_cylinder, d940_t11]
-    - [uniaxial_ratio10, d2260_t07]   # Rmax/Rmin 10. d2260_t04 is left out here: unbroken, it runs to strain 0.05,
-    - [uniaxial_ratio10, d940_t11]    # some 150,000 steps of 6,266 particles (about 50 min in ESyS on one worker)
+    - [uniaxial_ratio10, d2260_t07]   # Rmax/Rmin 10 (6,266 particles)
+    - [uniaxial_ratio10, d2260_t04]   # unbroken: it runs to strain 0.05, about 150,000 steps (the longest job)
+    - [uniaxial_ratio10, d940_t11]
   brazilian: [brazilian_g200, brazilian_g500]   # the smallest and the largest Rmax/Rmin of brazilian.packings
   stretching:
     models: [A, D, G]

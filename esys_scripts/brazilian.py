@@ -2,7 +2,7 @@
 written as the study's Section 4.3 scene (Table 8: BrittleBeamPrms, FrictionPrms, NRotElasticWallPrms plates,
 Lin/RotDampingPrms).
 
-    mpirun --allow-run-as-root --oversubscribe -np $((W+1)) esysparticle esys_scripts/brazilian.py \
+    python3 esys_scripts/launch.py --workers W esys_scripts/brazilian.py \
         --packing P.h5 --params RUN.json --out R.h5
 
 The disc is the GenGeo packing of the YADE run (axis z, radius R, thickness t): its .geo (model units, bonds

@@ -2,7 +2,8 @@
 
 ESyS-Particle 2.3.5 (Debian's esys-particle) runs a script as
     mpirun --allow-run-as-root --oversubscribe -np $((W+1)) esysparticle esys_scripts/<scene>.py ARGS
-(one master, W workers) on Debian's system Python, so only the standard library, numpy and h5py are used.
+(one master, W workers; the workflow starts it through esys_scripts/launch.py, which holds the ranks on W cores
+of their own) on Debian's system Python, so only the standard library, numpy and h5py are used.
 The record is the project's HDF5 record (yade_scripts/dem/records.py, imported, not copied): series in SI,
 attributes with params, engine 'esys-particle' and its version, dt and its bounds, status, stop_reason.
 
@@ -226,10 +227,11 @@ def geo_packing(geo_path):
     return particles[:, :3], particles[:, 3], ids, bonds
 
 
-def step_until(sim, walls, max_steps, record_every, sample, finite, unstable_what, stop):
+def step_until(sim, walls, max_steps, record_every, sample, finite, unstable_what, stop, progress_every=10):
     """Step ESyS (the walls moved before each step) until `stop(row)` names a reason, a record is not finite, or
     `max_steps`: the loop every scene shares. `sample(step)` records and returns a row (also at step 0, every
-    `record_every` steps after it); `finite`: the row's keys that must stay finite (None: all). Returns the stop
+    `record_every` steps after it); `finite`: the row's keys that must stay finite (None: all); every
+    `progress_every` records the row goes to the log, as the YADE scenes' progress lines. Returns the stop
     reason, the status ('ok' or 'unstable'), the steps run and the loop's wall seconds."""
     sample(0)
     reason, status, step = f"max_steps {max_steps}", "ok", 0
@@ -241,6 +243,8 @@ def step_until(sim, walls, max_steps, record_every, sample, finite, unstable_wha
         if step % record_every:
             continue
         row = sample(step)
+        if (step // record_every) % progress_every == 0:
+            log(f"step {step} " + " ".join(f"{k}={v:.4g}" for k, v in row.items() if isinstance(v, float)))
         if not all(math.isfinite(row[k]) for k in (row if finite is None else finite)):
             reason, status = f"unstable: non-finite {unstable_what}", "unstable"
             break
@@ -268,6 +272,7 @@ def run_attributes(scene, status, reason, steps, wall_start, loop_seconds, parti
         "packing_file": os.path.abspath(packing_path),
         "geo_file": geo,
         "packing": packing,
+        "cores": os.environ.get("ESYS_LAUNCH_CORES", ""),  # set by esys_scripts/launch.py; empty: plain mpirun
     }
 
 

@@ -2,7 +2,7 @@
 engine, written as the study's Section 4.4 scene (Table 9: NRotBondPrms bonds, NRotFrictionPrms contacts,
 LinDampingPrms).
 
-    mpirun --allow-run-as-root --oversubscribe -np $((W+1)) esysparticle esys_scripts/stretching.py \
+    python3 esys_scripts/launch.py --workers W esys_scripts/stretching.py \
         --packing P.h5 --params RUN.json --out R.h5
 
 The plate is the GenGeo packing of the YADE run (box lx x ly x lz): its .geo (model units) is read by

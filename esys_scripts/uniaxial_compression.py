@@ -2,7 +2,7 @@
 study's own engine, written as the study's Section 4.2 scene (BrittleBeamPrms, FrictionPrms, NRotElasticWallPrms,
 Lin/RotDampingPrms).
 
-    mpirun --allow-run-as-root --oversubscribe -np $((W+1)) esysparticle esys_scripts/uniaxial_compression.py \
+    python3 esys_scripts/launch.py --workers W esys_scripts/uniaxial_compression.py \
         --packing P.h5 --params RUN.json --out R.h5
 
 The packing is the GenGeo packing of the YADE run: its .geo (model units, bonds included) is read by

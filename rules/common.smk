@@ -650,13 +650,21 @@ def radius_ratio_outputs():
 # and stretching scenes beside the YADE runs of the same case; `snakemake engine_comparison`, not in the default target.
 
 ENGINE = config.get("engine_comparison") or {}
-ESYS = shutil.which("esysparticle") or "esysparticle"
 # What the ESyS scenes import besides their own folder: plain-Python modules of yade_scripts/ and packing/.
 ESYS_SHARED = sorted(glob.glob(os.path.join(workflow.basedir, "esys_scripts", "*.py"))) + [
     os.path.join(workflow.basedir, p) for p in ("yade_scripts/bounds.py", "yade_scripts/dem/records.py",
                                                "yade_scripts/dem/stops.py", "yade_scripts/dem/packing_input.py",
                                                "yade_scripts/dem/provenance.py", "packing/gengeo_packing.py")]
 ESYS_SHARED = [os.path.relpath(p, workflow.basedir) for p in ESYS_SHARED]
+# Every ESyS run goes through esys_scripts/launch.py: its ranks on `workers` cores of their own (the master's MPI
+# wait spins otherwise, one core more per job), killed whole after timeout_minutes.
+ESYS_LAUNCH_PARAMS = {
+    "python": PYTHON,
+    "workers": lambda wildcards: ENGINE["esys"]["workers"],
+    "timeout": lambda wildcards: ENGINE["esys"]["timeout_minutes"],
+}
+ESYS_LAUNCH = ("{params.python} esys_scripts/launch.py --workers {params.workers} --timeout-minutes {params.timeout}"
+               " {input.scene} --packing {input.packing} --params {params.run:q} --out {output.record} > {log} 2>&1")
 
 
 def engine_problems():

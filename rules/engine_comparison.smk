@@ -16,22 +16,19 @@ rule esys_uniaxial_compression_run:
         record=f"{RESULTS}/runs/esys/uniaxial_compression/{{packing}}/{{set_id}}.h5",
     params:
         run=esys_run_params,
-        esys=ESYS,
-        np=lambda wildcards: ENGINE["esys"]["workers"] + 1,
-        timeout=lambda wildcards: ENGINE["esys"]["timeout_minutes"],
+        **ESYS_LAUNCH_PARAMS,
     log:
         f"{RESULTS}/logs/esys/uniaxial_compression/{{packing}}/{{set_id}}.log",
     benchmark:
         f"{RESULTS}/benchmarks/esys/uniaxial_compression/{{packing}}/{{set_id}}.tsv"
     wildcard_constraints:
         packing="[^/]+",
-    # the master steps the workers from Python and polls MPI: one core each
-    threads: lambda wildcards: ENGINE["esys"]["workers"] + 1
+    # the master shares its first worker's core (esys_scripts/launch.py)
+    threads: lambda wildcards: ENGINE["esys"]["workers"]
     resources:
         **resources_for("uniaxial_compression_run"),
     shell:
-        "timeout --kill-after=30 {params.timeout}m mpirun --allow-run-as-root --oversubscribe -np {params.np} {params.esys}"
-        " {input.scene} --packing {input.packing} --params {params.run:q} --out {output.record} > {log} 2>&1"
+        ESYS_LAUNCH
 
 
 rule esys_brazilian_run:
@@ -45,21 +42,18 @@ rule esys_brazilian_run:
         record=f"{RESULTS}/runs/esys/brazilian/{{packing}}.h5",
     params:
         run=esys_brazilian_params,
-        esys=ESYS,
-        np=lambda wildcards: ENGINE["esys"]["workers"] + 1,
-        timeout=lambda wildcards: ENGINE["esys"]["timeout_minutes"],
+        **ESYS_LAUNCH_PARAMS,
     log:
         f"{RESULTS}/logs/esys/brazilian/{{packing}}.log",
     benchmark:
         f"{RESULTS}/benchmarks/esys/brazilian/{{packing}}.tsv"
     wildcard_constraints:
         packing="[^/]+",
-    threads: lambda wildcards: ENGINE["esys"]["workers"] + 1
+    threads: lambda wildcards: ENGINE["esys"]["workers"]
     resources:
         **resources_for("brazilian_run"),
     shell:
-        "timeout --kill-after=30 {params.timeout}m mpirun --allow-run-as-root --oversubscribe -np {params.np} {params.esys}"
-        " {input.scene} --packing {input.packing} --params {params.run:q} --out {output.record} > {log} 2>&1"
+        ESYS_LAUNCH
 
 
 rule esys_stretching_run:
@@ -73,9 +67,7 @@ rule esys_stretching_run:
         record=f"{RESULTS}/runs/esys/stretching/{{model}}_v{{vlabel}}.h5",
     params:
         run=esys_stretching_params,
-        esys=ESYS,
-        np=lambda wildcards: ENGINE["esys"]["workers"] + 1,
-        timeout=lambda wildcards: ENGINE["esys"]["timeout_minutes"],
+        **ESYS_LAUNCH_PARAMS,
     log:
         f"{RESULTS}/logs/esys/stretching/{{model}}_v{{vlabel}}.log",
     benchmark:
@@ -83,12 +75,11 @@ rule esys_stretching_run:
     wildcard_constraints:
         model="[A-Za-z0-9]+",
         vlabel="[0-9.]+",
-    threads: lambda wildcards: ENGINE["esys"]["workers"] + 1
+    threads: lambda wildcards: ENGINE["esys"]["workers"]
     resources:
         **resources_for("stretching_run"),
     shell:
-        "timeout --kill-after=30 {params.timeout}m mpirun --allow-run-as-root --oversubscribe -np {params.np} {params.esys}"
-        " {input.scene} --packing {input.packing} --params {params.run:q} --out {output.record} > {log} 2>&1"
+        ESYS_LAUNCH
 
 
 rule engine_comparison_table:

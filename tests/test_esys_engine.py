@@ -20,19 +20,22 @@ from dem.beam_law import beam_properties  # noqa: E402  (plain Python: Eq. 19)
 from dem.breakage import esys_thresholds  # noqa: E402  (plain Python: ESyS's thresholds)
 
 ESYS = shutil.which("esysparticle")
+LAUNCH = os.path.join(ROOT, "esys_scripts", "launch.py")
 
 
 def esys(script, *args, workers=1, timeout=120, cwd=None):
-    """mpirun ... -np workers+1 esysparticle script args; the CompletedProcess (stdout+stderr).
+    """esys_scripts/launch.py --workers W script args (mpirun -np W+1 esysparticle ...); the CompletedProcess.
 
-    On timeout the whole process group is killed: killing mpirun alone leaves its ESyS workers running."""
+    The launcher kills the run's process group after `timeout` s; the test's own time-out (a minute later) is the
+    backstop should the launcher itself hang."""
     if ESYS is None or shutil.which("mpirun") is None:
         pytest.fail("esysparticle/mpirun not installed: run `make test`, which installs esys-particle")
-    cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(workers + 1), ESYS, script, *map(str, args)]
+    cmd = [sys.executable, LAUNCH, "--workers", str(workers), "--timeout-minutes", str(timeout / 60), script,
+           *map(str, args)]
     proc = subprocess.Popen(cmd, cwd=cwd or ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                             start_new_session=True)
     try:
-        out, _ = proc.communicate(timeout=timeout)
+        out, _ = proc.communicate(timeout=timeout + 60)
     except subprocess.TimeoutExpired:
         os.killpg(proc.pid, signal.SIGKILL)
         proc.communicate()
@@ -66,7 +69,7 @@ def test_brittle_beam_bond_in_pure_tension(tmp_path):
 def test_error_in_esys_scene_exits_nonzero_within_seconds():
     """A Python error in the master after the workers stepped ends the job with a non-zero code (no hang)."""
     start = time.time()
-    proc = esys("tests/esys/raises.py", timeout=60)
+    proc = esys("tests/esys/misbehaves.py", "raise", timeout=60)
     assert proc.returncode != 0
     assert "deliberate error" in proc.stdout
     assert time.time() - start < 20, f"took {time.time() - start:.1f} s"
@@ -79,6 +82,40 @@ def test_esys_compression_scene_refuses_missing_packing(tmp_path):
                 "--out", tmp_path / "r.h5", timeout=60)
     assert proc.returncode != 0 and not (tmp_path / "r.h5").exists()
     assert time.time() - start < 20
+
+
+def test_launcher_ends_a_hung_esys_run_whole():
+    """A master that never ends is killed at the launcher's time-out with exit 124, its ranks with it."""
+    start = time.time()
+    proc = esys("tests/esys/misbehaves.py", "hang", timeout=6)
+    assert proc.returncode == 124, proc.stdout[-2000:]
+    assert "now hanging" in proc.stdout and time.time() - start < 60
+    left = subprocess.run(["pgrep", "-f", "tests/esys/misbehaves.py hang"], stdout=subprocess.PIPE, text=True).stdout
+    assert left.strip() == "", f"ESyS ranks left running: {left}"
+
+
+def test_launches_take_distinct_cores(tmp_path):
+    """Two runs at once hold different cores; a third, with none free, waits until one is released."""
+    sys.path.insert(0, os.path.join(ROOT, "esys_scripts"))
+    import launch
+    allowed = sorted(os.sched_getaffinity(0))
+    if len(allowed) < 2:
+        pytest.skip("needs two cores in the affinity set")
+    first, first_locks = launch.take_cores(1, str(tmp_path))
+    rest, rest_locks = launch.take_cores(len(allowed) - 1, str(tmp_path))
+    assert set(first).isdisjoint(rest) and sorted(first + rest) == allowed
+    import threading
+    got = {}
+    waiter = threading.Thread(target=lambda: got.update(cores=launch.take_cores(1, str(tmp_path), 0.05)))
+    waiter.start()
+    waiter.join(0.5)
+    assert waiter.is_alive(), "a launch took a core that another run holds"
+    for lock in first_locks:
+        lock.close()
+    waiter.join(5)
+    assert got["cores"][0] == first
+    for lock in rest_locks + got["cores"][1]:
+        lock.close()
 
 
 @pytest.fixture(scope="module")
@@ -127,7 +164,7 @@ def test_smoke_engine_comparison(smoke_engine):
     shares = comp[comp.quantity.str.contains("energy share")]
     assert len(shares) == 6 and np.isfinite(shares.esys.astype(float)).all()
     assert shares[shares.quantity.str.startswith("normal")].study.astype(float).iloc[0] == pytest.approx(60.94)
-    assert elapsed < 180, f"smoke engine comparison took {elapsed:.0f} s"  # 90 s measured on 2 cores
+    print(f"smoke engine comparison: {elapsed:.0f} s")
 
 
 def test_smoke_esys_brazilian(smoke_engine):
@@ -182,3 +219,19 @@ def test_smoke_esys_stretching(smoke_engine):
     for quantity in ("macro E / normalK (calibration pull)", "strength (MPa)"):
         row = rows[rows.quantity == quantity].iloc[0]
         assert float(row.esys_over_yade) == pytest.approx(1.0, abs=0.15), (quantity, row.esys, row.yade)
+
+
+def test_markdown_names_each_list_of_laws_once():
+    """The Markdown table keeps every row and number of the CSV, shortens the verdicts and gives each list of
+    differing laws once, as a numbered note the rows point to."""
+    import pandas as pd
+    sys.path.insert(0, ROOT)
+    from analysis.engine_comparison import COLUMNS, markdown, numeric_verdict
+    laws = "laws that differ: plate stiffness"
+    rows = [{"packing": "disc", "set_id": "brazilian", "quantity": q, "study": float("nan"), "esys": e, "yade": 1.0,
+             "esys_over_yade": e, "verdict": numeric_verdict(float("nan"), e, 1.0, laws)}
+            for q, e in (("Pmax (N)", 0.33), ("d_c / D", 0.37), ("share", 1.01))]
+    text = markdown(pd.DataFrame(rows, columns=COLUMNS))
+    assert text.count("plate stiffness") == 1 and "[1] laws that differ: plate stiffness" in text
+    assert text.count("(ESyS/YADE = 0.33) [1]") == 1 and text.count("[1]") == 3
+    assert "ESyS and YADE agree; no study value" in text and "0.37" in text

@@ -1,9 +1,15 @@
-"""ESyS-Particle scene that raises a Python error after its workers started and stepped (tests: no hang).
+"""ESyS-Particle scene whose master misbehaves after its workers started and stepped (tests: no hang).
 
-    mpirun --allow-run-as-root --oversubscribe -np 2 esysparticle tests/esys/raises.py
+    python3 esys_scripts/launch.py --workers 1 tests/esys/misbehaves.py raise
+    python3 esys_scripts/launch.py --workers 1 --timeout-minutes 0.1 tests/esys/misbehaves.py hang
+
+`raise`: a Python error in the master, which `run_guarded` must turn into a non-zero exit;
+`hang`: a master that never ends, standing for the silent hangs (a query after sim.run(), an MPI deadlock) that
+the launcher's time-out must end, ranks included.
 """
 import os
 import sys
+import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(sys.argv[0])))),
                                 "esys_scripts"))
@@ -22,6 +28,9 @@ def main(session):
     sim.createInteractionGroup(NRotElasticPrms(name="repel", normalK=1.0, scaling=True))
     for _ in range(10):
         sim.runTimeStep()
+    if sys.argv[1:] == ["hang"]:
+        print("stepped; now hanging", flush=True)
+        time.sleep(3600)
     raise RuntimeError("deliberate error in the master after 10 steps")
 
 
