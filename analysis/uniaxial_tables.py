@@ -210,8 +210,10 @@ def claims(micro_macro, energy):
         "verdict": ("reproduced" if abs(ratio / study_ratio - 1) < 0.2 else "not reproduced")
         if np.isfinite(ratio) and np.isfinite(study_ratio)
         else not_applicable("no set with a study value" if np.isfinite(ratio) else "no stable set"),
-        "note": "a bonded sphere pack in SI is softer than its bonds (here below 1); the study's ratio near 5 "
-                "at every E and density points to a unit factor in its micro or macro E (README)",
+        "note": "on the default cylinder (Rmax/Rmin 3); the ratio grows with Rmax/Rmin: at the study's 10 it is "
+                "2.5 in YADE and in ESyS-Particle on the same packing, and 5.0-5.1, the study's, with the stress read "
+                "as the ESyS tutorial's sum of both platens' forces over one area (tables uniaxial_radius_ratio, "
+                "engine_comparison; README)",
     })
 
     cohesion_effects = paired_effect(ok, "cohesion_MPa", ["density_kg_m3", "micro_young_GPa", "micro_poisson",

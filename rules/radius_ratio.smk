@@ -25,6 +25,7 @@ rule radius_ratio_tables:
     input:
         records=radius_ratio_records(),
         study=study_reference_files("table2_uniaxial_micro_macro_940.csv", "table4_uniaxial_micro_macro_2260.csv"),
+        code=["analysis/radius_ratio.py", "analysis/uniaxial.py", "analysis/tables.py"],
     output:
         summary=f"{RESULTS}/tables/uniaxial_radius_ratio.csv",
         summary_md=f"{RESULTS}/tables/uniaxial_radius_ratio.md",

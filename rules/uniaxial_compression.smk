@@ -29,6 +29,7 @@ rule uniaxial_compression_tables:
         study=study_reference_files("table2_uniaxial_micro_macro_940.csv", "table4_uniaxial_micro_macro_2260.csv",
                                     "table6_uniaxial_potential_energy_shares.csv",
                                     "table7_uniaxial_kinetic_energy_shares.csv"),
+        code=["analysis/uniaxial_tables.py", "analysis/uniaxial.py", "analysis/tables.py"],
     output:
         micro_macro=report(f"{RESULTS}/tables/uniaxial_micro_macro.csv", caption="../report/uniaxial_compression.rst", category="Uniaxial compression", subcategory="tables"),
         micro_macro_md=f"{RESULTS}/tables/uniaxial_micro_macro.md",

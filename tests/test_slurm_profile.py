@@ -136,3 +136,23 @@ def test_smoke_study_through_slurm(slurm_cluster, smoke_results, tmp_path):
     for name in names:
         assert _table(slurm_tables / name) == _table(local_tables / name), name
     assert _files(results / "figures") == _files(smoke_results / "figures")
+
+
+def test_esys_run_through_slurm(slurm_cluster, tmp_path):
+    """An ESyS-Particle job (the smoke plate, model G) submitted through the Slurm profile: mpirun inside a Slurm
+    job step, started by esys_scripts/launch.py, completes and writes its record on one core of its own."""
+    import h5py
+    results = tmp_path / "results"
+    record = results / "runs" / "esys" / "stretching" / "G_v1.h5"
+    proc = snakemake("--profile", "profiles/slurm", "--configfile", "config/smoke.yaml",
+                     "--config", f"results_dir={results}", "--slurm-logdir", str(tmp_path / "slurm_logs"),
+                     "--slurm-init-seconds-before-status-checks", "3", str(record), timeout=900)
+    submitted = dict(re.findall(r"Job (\d+) has been submitted with SLURM jobid (\d+)", proc.stdout))
+    assert len(submitted) == 2, proc.stdout[-3000:]  # the packing and the ESyS run
+    for job_id in submitted.values():
+        assert _job_state(job_id) == "COMPLETED", (job_id, _job_state(job_id))
+    with h5py.File(record) as f:
+        attrs = dict(f.attrs)
+    assert attrs["engine"] == "esys-particle" and attrs["status"] == "ok", attrs.get("stop_reason")
+    assert len(attrs["cores"].split(",")) == 1, attrs["cores"]
+    assert "launch: cores [" in open(results / "logs" / "esys" / "stretching" / "G_v1.log").read()
