@@ -13,9 +13,12 @@ The cores come from this process's affinity set (Slurm's cpuset on a cluster); a
 exclusive lock on `$ESYS_CORE_LOCKS/cpu<N>.lock` (default /tmp/esys-core-locks) for the run, so concurrent
 launches on one machine take different cores; when fewer than `workers` are free it waits for them.
 On time-out (exit 124) or a signal, the run's whole process group is killed: killing mpirun alone leaves its
-ESyS ranks running. The exit code is mpirun's.
+ESyS ranks running. Should the launcher itself be killed (SIGKILL), mpirun gets SIGTERM and ends its ranks.
+The exit code is mpirun's.
 """
 import argparse
+import ctypes
+import ctypes.util
 import fcntl
 import os
 import shutil
@@ -25,6 +28,7 @@ import sys
 import time
 
 KILL_GRACE_SECONDS = 30
+PR_SET_PDEATHSIG = 1  # linux/prctl.h
 
 
 def take_cores(count, lock_dir, poll_seconds=0.5):
@@ -53,6 +57,14 @@ def take_cores(count, lock_dir, poll_seconds=0.5):
         time.sleep(poll_seconds)
 
 
+def _own_session_dying_with_parent():
+    """In the child before exec: a session of its own (the run can be killed as a group without the launcher), and
+    SIGTERM when the launcher dies, even by SIGKILL (mpirun then ends its ranks)."""
+    os.setsid()
+    libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6", use_errno=True)
+    libc.prctl(PR_SET_PDEATHSIG, signal.SIGTERM, 0, 0, 0)
+
+
 def mpirun_command(workers, scene, scene_args, esys=None):
     esys = esys or shutil.which("esysparticle") or "esysparticle"
     return ["mpirun", "--allow-run-as-root", "--oversubscribe", "--bind-to", "none", "-np", str(workers + 1),
@@ -66,7 +78,7 @@ def run(workers, scene, scene_args, timeout_minutes=None, lock_dir=None):
     env = dict(os.environ, OMPI_MCA_mpi_yield_when_idle="1", ESYS_LAUNCH_CORES=",".join(map(str, cores)))
     cmd = mpirun_command(workers, scene, scene_args)
     print(f"launch: cores {cores}: {' '.join(cmd[:8])} ...", flush=True)
-    proc = subprocess.Popen(cmd, env=env, start_new_session=True)
+    proc = subprocess.Popen(cmd, env=env, preexec_fn=_own_session_dying_with_parent)
 
     def kill_group(sig):
         try:

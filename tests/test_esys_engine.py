@@ -94,6 +94,27 @@ def test_launcher_ends_a_hung_esys_run_whole():
     assert left.strip() == "", f"ESyS ranks left running: {left}"
 
 
+def test_killed_launcher_takes_its_esys_run_with_it():
+    """A launcher killed by SIGKILL (no chance to clean up) still ends its MPI run: mpirun gets SIGTERM on its
+    parent's death and ends the ranks."""
+    proc = subprocess.Popen([sys.executable, LAUNCH, "--workers", "1", "--timeout-minutes", "5",
+                             "tests/esys/misbehaves.py", "hang"], cwd=ROOT, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True)
+    for line in proc.stdout:
+        if "now hanging" in line:
+            break
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    deadline, left = time.time() + 30, "?"
+    while time.time() < deadline:
+        left = subprocess.run(["pgrep", "-f", "tests/esys/misbehaves.py hang"], stdout=subprocess.PIPE,
+                              text=True).stdout.strip()
+        if not left:
+            break
+        time.sleep(0.5)
+    assert left == "", f"ESyS ranks left running after the launcher was killed: {left}"
+
+
 def test_launches_take_distinct_cores(tmp_path):
     """Two runs at once hold different cores; a third, with none free, waits until one is released."""
     sys.path.insert(0, os.path.join(ROOT, "esys_scripts"))
