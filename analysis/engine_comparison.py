@@ -30,14 +30,13 @@ Verdicts (AGREE: relative tolerance between two numbers):
 """
 import argparse
 import json
-import os
 
 import numpy as np
 
 from analysis import uniaxial
 from analysis.records import read_record
 from analysis.tables import write_table
-from analysis.uniaxial_tables import study_tables, study_twin
+from analysis.uniaxial_tables import SHARE_COLUMNS, study_tables, study_twin
 
 AGREE = 0.15  # two values agree when they are within 15 % of each other
 MPA = 1.0e6
@@ -120,17 +119,33 @@ def tutorial_young(path, series_name=None):
     return e
 
 
-def case_rows(packing, radius_ratio, esys_path, yade_path, macro_ref, broke_ref, share_refs=None):
+def _common(packing, radius_ratio, set_id, esys, yade):
+    """The columns of a row that name the case and what each engine's run cost."""
+    return {"packing": packing, "radius_ratio": radius_ratio, "set_id": set_id,
+            "esys_status": esys["status"], "yade_status": yade["status"],
+            "esys_particles": esys["particles"], "yade_particles": yade["particles"],
+            "esys_steps": esys["steps"], "yade_steps": yade["steps"],
+            "esys_wall_seconds": esys["wall_seconds"], "yade_wall_seconds": yade["wall_seconds"]}
+
+
+def _row(common, quantity, study, esys, yade, verdict):
+    return {**common, "quantity": quantity, "study": study, "esys": esys, "yade": yade,
+            "esys_over_study": ratio(esys, study), "yade_over_study": ratio(yade, study),
+            "esys_over_yade": ratio(esys, yade), "verdict": verdict}
+
+
+# energy shares in the order of the table: (label, key of uniaxial_tables.SHARE_COLUMNS)
+SHARE_ROWS = (("normal", "normal"), ("shear", "shear"), ("bending", "bending"), ("twisting", "twisting"),
+              ("linear kinetic", "kinetic_linear"), ("rotational kinetic", "kinetic_rotational"))
+
+
+def case_rows(packing, radius_ratio, esys_path, yade_path, macro_ref, potential_ref, kinetic_ref):
     esys, yade = uniaxial.analyse(esys_path), uniaxial.analyse(yade_path)
     twin = study_twin(esys, macro_ref)
     study_e = twin.macro_young_GPa * 1e9 / (twin.micro_young_MPa * MPA) if twin is not None else float("nan")
     study_nu = float(twin.macro_poisson) if twin is not None else float("nan")
-    study_broke = (esys["set_id"] in broke_ref) if twin is not None else None
-    common = {"packing": packing, "radius_ratio": radius_ratio, "set_id": esys["set_id"],
-              "esys_status": esys["status"], "yade_status": yade["status"],
-              "esys_particles": esys["particles"], "yade_particles": yade["particles"],
-              "esys_steps": esys["steps"], "yade_steps": yade["steps"],
-              "esys_wall_seconds": esys["wall_seconds"], "yade_wall_seconds": yade["wall_seconds"]}
+    study_broke = (esys["set_id"] in potential_ref.index) if twin is not None else None  # Table 6: the broken ones
+    common = _common(packing, radius_ratio, esys["set_id"], esys, yade)
     get = lambda r, k: float(r.get(k, float("nan"))) if r.get("status") == "ok" else float("nan")  # noqa: E731
     values = {
         "macro E / micro E": (study_e, get(esys, "macro_young_Pa") / esys["micro_young_Pa"],
@@ -145,28 +160,19 @@ def case_rows(packing, radius_ratio, esys_path, yade_path, macro_ref, broke_ref,
     rows = []
     for quantity, (s, e, y) in values.items():
         laws = break_laws if quantity.startswith("peak") else LAW_DIFFERENCES
-        rows.append({**common, "quantity": quantity, "study": s, "esys": e, "yade": y,
-                     "esys_over_study": ratio(e, s), "yade_over_study": ratio(y, s), "esys_over_yade": ratio(e, y),
-                     "verdict": numeric_verdict(s, e, y, laws)})
-    if share_refs is not None:
-        potential_ref, kinetic_ref = share_refs
-        for column, label, ref, ref_column in (
-                ("E_normal", "normal", potential_ref, "normal_pct"), ("E_shear", "shear", potential_ref, "shearing_pct"),
-                ("E_bending", "bending", potential_ref, "bending_pct"),
-                ("E_twisting", "twisting", potential_ref, "twisting_pct"),
-                ("Ek_linear", "linear kinetic", kinetic_ref, "linear_pct"),
-                ("Ek_rotational", "rotational kinetic", kinetic_ref, "rotational_pct")):
-            key = f"share_{column}"
-            if key not in esys and key not in yade:
-                continue
-            st = float(ref.loc[esys["set_id"], ref_column]) if twin is not None and esys["set_id"] in ref.index \
-                else float("nan")
-            e, y = float(esys.get(key, float("nan"))), float(yade.get(key, float("nan")))
-            verdict = (numeric_verdict(st, e, y, breaking_laws(yade["breaking_rule"]))
-                       if max(abs(e), abs(y)) >= MIN_SHARE else f"shares below {MIN_SHARE} %: not judged")
-            rows.append({**common, "quantity": f"{label} energy share (%, breaking range)", "study": st, "esys": e,
-                         "yade": y, "esys_over_study": ratio(e, st), "yade_over_study": ratio(y, st),
-                         "esys_over_yade": ratio(e, y), "verdict": verdict})
+        rows.append(_row(common, quantity, s, e, y, numeric_verdict(s, e, y, laws)))
+    for label, name in SHARE_ROWS:
+        ours_key, study_key = SHARE_COLUMNS[name]
+        key = f"share_{ours_key}"
+        if key not in esys and key not in yade:
+            continue
+        ref = potential_ref if study_key in potential_ref.columns else kinetic_ref
+        st = float(ref.loc[esys["set_id"], study_key]) if twin is not None and esys["set_id"] in ref.index \
+            else float("nan")
+        e, y = float(esys.get(key, float("nan"))), float(yade.get(key, float("nan")))
+        verdict = (numeric_verdict(st, e, y, break_laws)
+                   if max(abs(e), abs(y)) >= MIN_SHARE else f"shares below {MIN_SHARE} %: not judged")
+        rows.append(_row(common, f"{label} energy share (%, breaking range)", st, e, y, verdict))
     broke = lambda r: bool(r["broke"]) if r["status"] == "ok" else None  # noqa: E731
     rows.append({**common, "quantity": "broke", "study": str(study_broke), "esys": str(broke(esys)),
                  "yade": str(broke(yade)), "esys_over_study": float("nan"), "yade_over_study": float("nan"),
@@ -185,15 +191,8 @@ def comparison(cases, esys_paths, yade_paths, reference):
             got = read_record(path).params.get("set_id")
             if got != set_id:
                 raise SystemExit(f"{path}: set {got}, expected {set_id}")
-        rows.extend(case_rows(packing, radius_ratio, e, y, macro_ref, set(potential_ref.index),
-                              (potential_ref, kinetic_ref)))
+        rows.extend(case_rows(packing, radius_ratio, e, y, macro_ref, potential_ref, kinetic_ref))
     return rows
-
-
-def _row(common, quantity, study, esys, yade, verdict):
-    return {**common, "quantity": quantity, "study": study, "esys": esys, "yade": yade,
-            "esys_over_study": ratio(esys, study), "yade_over_study": ratio(yade, study),
-            "esys_over_yade": ratio(esys, yade), "verdict": verdict}
 
 
 def brazilian_rows(esys_paths, yade_paths):
@@ -207,10 +206,7 @@ def brazilian_rows(esys_paths, yade_paths):
         e, y = brazilian.analyse(e_path), brazilian.analyse(y_path)
         if e["run_id"] != y["run_id"]:
             raise SystemExit(f"{e_path} is disc {e['run_id']}, {y_path} is {y['run_id']}")
-        common = {"packing": e["run_id"], "radius_ratio": e["rmax_over_rmin"], "set_id": "brazilian",
-                  "esys_status": e["status"], "yade_status": y["status"], "esys_particles": e["particles"],
-                  "yade_particles": y["particles"], "esys_steps": e["steps"], "yade_steps": y["steps"],
-                  "esys_wall_seconds": e["wall_seconds"], "yade_wall_seconds": y["wall_seconds"]}
+        common = _common(e["run_id"], e["rmax_over_rmin"], "brazilian", e, y)
         ok = lambda r, k: float(r[k]) if r["status"] == "ok" else float("nan")  # noqa: E731
         for quantity, key, study in (("Pmax (N)", "Pmax_N", float("nan")),
                                      ("d_c / D", "d_c_over_D", STUDY_DC_OVER_D),
@@ -226,13 +222,12 @@ def brazilian_rows(esys_paths, yade_paths):
 def stretching_rows(esys_paths, yade_paths, reference, young_fit):
     """Per model: macro E / normalK of the calibration pull (Table 10), strength (MPa) at each other velocity
     (Table 11)."""
-    import pandas as pd
     from analysis import stretching
+    from analysis.stretching_tables import is_study_twin, study_tables as stretching_study_tables, study_value
 
     if len(esys_paths) != len(yade_paths):
         raise SystemExit(f"{len(esys_paths)} ESyS and {len(yade_paths)} YADE stretching records")
-    young_ref = pd.read_csv(f"{reference}/table10_stretching_k_to_young.csv").set_index("model")
-    strength_ref = pd.read_csv(f"{reference}/table11_stretching_strength_MPa.csv").set_index("velocity_mm_s")
+    young_ref, strength_ref, _ = stretching_study_tables(reference)
     rows = []
     for e_path, y_path in zip(esys_paths, yade_paths):
         er, yr = read_record(e_path), read_record(y_path)
@@ -241,26 +236,20 @@ def stretching_rows(esys_paths, yade_paths, reference, young_fit):
             raise SystemExit(f"{e_path} is {e['model']} at {e['velocity_mm_s']} mm/s, {y_path} is "
                              f"{y['model']} at {y['velocity_mm_s']} mm/s")
         model, v = e["model"], e["velocity_mm_s"]
-        twin = model in young_ref.index and abs(float(young_ref.loc[model, "k_normalK"]) - e["normalK"]) < 1e-9 * e["normalK"]
-        common = {"packing": "stretching_plate", "radius_ratio": float("nan"), "set_id": f"{model} at {v:g} mm/s",
-                  "esys_status": e["status"], "yade_status": y["status"], "esys_particles": e["particles"],
-                  "yade_particles": y["particles"], "esys_steps": e["steps"], "yade_steps": y["steps"],
-                  "esys_wall_seconds": e["wall_seconds"], "yade_wall_seconds": y["wall_seconds"]}
+        twin = is_study_twin(model, e["normalK"], young_ref)
+        common = _common("stretching_plate", float("nan"), f"{model} at {v:g} mm/s", e, y)
         if er.params.get("calibration"):
-            to_pa = er.params["normalK_Pa"] / er.params["normalK"]
             ee = stretching.macro_young(er.series.strain, er.series.stress, young_fit)[0] / er.params["normalK_Pa"]
             ye = stretching.macro_young(yr.series.strain, yr.series.stress, young_fit)[0] / yr.params["normalK_Pa"]
-            st = float(young_ref.loc[model, "macro_young_GPa"]) * 1e9 / (e["normalK"] * to_pa) if twin else float("nan")
+            st = float(young_ref.loc[model, "macro_young_GPa"]) * 1e9 / er.params["normalK_Pa"] if twin else float("nan")
             rows.append(_row(common, "macro E / normalK (calibration pull)", st, ee, ye,
                              numeric_verdict(st, ee, ye, STRETCHING_LAWS)))
-        st = (float(strength_ref.loc[int(round(v)), model]) if twin and int(round(v)) in strength_ref.index
-              and abs(v - round(v)) < 1e-9 else float("nan"))
+        st = float(study_value(strength_ref, v, model)) if twin else float("nan")
         es, ys = e["strength_Pa"] / MPA, y["strength_Pa"] / MPA
         rows.append(_row(common, "strength (MPa)", st, es, ys, numeric_verdict(st, es, ys, STRETCHING_LAWS)))
-        rows.append(_row(common, "bonds broken / initial", float("nan"), e["bonds_broken"] / e["bonds_initial"],
-                         y["bonds_broken"] / y["bonds_initial"],
-                         numeric_verdict(float("nan"), e["bonds_broken"] / e["bonds_initial"],
-                                         y["bonds_broken"] / y["bonds_initial"], STRETCHING_LAWS)))
+        eb, yb = e["bonds_broken"] / e["bonds_initial"], y["bonds_broken"] / y["bonds_initial"]
+        rows.append(_row(common, "bonds broken / initial", float("nan"), eb, yb,
+                         numeric_verdict(float("nan"), eb, yb, STRETCHING_LAWS)))
     return rows
 
 
@@ -313,11 +302,7 @@ def main():
     rows += brazilian_rows(a.brazilian_esys, a.brazilian_yade)
     rows += stretching_rows(a.stretching_esys, a.stretching_yade, a.reference, tuple(json.loads(a.young_fit)))
     table = pd.DataFrame(rows, columns=COLUMNS)
-    write_table(table, a.csv)
-    tmp = a.md + ".tmp"
-    with open(tmp, "w") as f:
-        f.write(markdown(table))
-    os.replace(tmp, a.md)
+    write_table(table, a.csv, a.md, markdown=markdown(table))
     with_ratio = table[["packing", "set_id", "quantity", "study", "esys", "yade", "verdict"]]
     print(with_ratio.to_string(max_colwidth=70))
 

@@ -32,12 +32,16 @@ MPA = 1e-6
 NO_STUDY = "no study value"
 
 
+def is_study_twin(model, normal_k, study_young):
+    """True if `model` is one of Table 10's with the study's normalK."""
+    return bool(model in study_young.index
+                and abs(float(study_young.loc[model, "k_normalK"]) - normal_k) <= 1e-9 * abs(normal_k))
+
+
 def mark_twins(runs, study_young):
     """Flag each run whose model is one of Table 10's with the study's normalK (row['study_twin'])."""
     for r in runs:
-        model, k = r["row"]["model"], r["row"]["normalK"]
-        r["row"]["study_twin"] = bool(model in study_young.index
-                                      and abs(float(study_young.loc[model, "k_normalK"]) - k) <= 1e-9 * abs(k))
+        r["row"]["study_twin"] = is_study_twin(r["row"]["model"], r["row"]["normalK"], study_young)
     return runs
 
 

@@ -14,8 +14,9 @@ import pandas as pd
 CLAIM_COLUMNS = ["claim", "study", "ours", "verdict", "note"]
 
 
-def write_table(frame, csv_path, md_path=None, float_format="%.4g"):
-    """Write `frame` as CSV (and Markdown) through temporary files, so a failure leaves no half table."""
+def write_table(frame, csv_path, md_path=None, float_format="%.4g", markdown=None):
+    """Write `frame` as CSV (and Markdown: `markdown`, or the frame's own) through temporary files, so a failure
+    leaves no half table."""
     os.makedirs(os.path.dirname(os.path.abspath(csv_path)), exist_ok=True)
     tmp = csv_path + ".tmp"
     frame.to_csv(tmp, index=False, float_format=float_format)
@@ -23,8 +24,7 @@ def write_table(frame, csv_path, md_path=None, float_format="%.4g"):
     if md_path:
         tmp = md_path + ".tmp"
         with open(tmp, "w") as f:
-            f.write(frame.to_markdown(index=False, floatfmt=".4g"))
-            f.write("\n")
+            f.write(markdown if markdown is not None else frame.to_markdown(index=False, floatfmt=".4g") + "\n")
         os.replace(tmp, md_path)
 
 

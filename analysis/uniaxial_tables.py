@@ -127,14 +127,17 @@ def energy_verdict(row, in_study, ours):
     return "same ranking as the study" if rank("") == rank("study_") else "ranking differs from the study"
 
 
+# energy share: (the record's energy, its column in the study's Table 6 (potential) or Table 7 (kinetic))
+SHARE_COLUMNS = {"bending": ("E_bending", "bending_pct"), "normal": ("E_normal", "normal_pct"),
+                 "shear": ("E_shear", "shearing_pct"), "twisting": ("E_twisting", "twisting_pct"),
+                 "kinetic_linear": ("Ek_linear", "linear_pct"), "kinetic_rotational": ("Ek_rotational", "rotational_pct")}
+
+
 def energy_table(results, potential_ref, kinetic_ref, twins=None):
     """Shares for the samples that broke here or in the study, ours beside the study's.
 
     A set without a study twin appears only if it broke here (empty study columns, verdict 'no study
     value'); when none of the sets broke, a last line says so (set_id 'none', verdict 'no set broke')."""
-    columns = [("bending", "E_bending", "bending_pct"), ("normal", "E_normal", "normal_pct"),
-               ("shear", "E_shear", "shearing_pct"), ("twisting", "E_twisting", "twisting_pct"),
-               ("kinetic_linear", "Ek_linear", "linear_pct"), ("kinetic_rotational", "Ek_rotational", "rotational_pct")]
     twins = set(potential_ref.index) if twins is None else set(twins)
     rows = []
     for r in results:
@@ -144,7 +147,7 @@ def energy_table(results, potential_ref, kinetic_ref, twins=None):
             continue
         row = {"set_id": r["set_id"], "broke": r["broke"] if r["status"] == "ok" else "unstable",
                "study_broke": in_study if r["set_id"] in twins else None, "cohesion_MPa": r["cohesion_Pa"] / MPA}
-        for name, ours_key, study_key in columns:
+        for name, (ours_key, study_key) in SHARE_COLUMNS.items():
             row[f"{name}_pct"] = r.get(f"share_{ours_key}", np.nan) if ours else np.nan
             ref = potential_ref if study_key in potential_ref.columns else kinetic_ref
             row[f"study_{name}_pct"] = ref.loc[r["set_id"], study_key] if r["set_id"] in ref.index else np.nan

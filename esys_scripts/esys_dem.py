@@ -37,9 +37,9 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, "yade_scripts"))  # bounds.py and dem/records.py, dem/stops.py (no YADE)
 sys.path.insert(0, os.path.join(ROOT, "packing"))       # gengeo_packing.read_geo
-from bounds import eq21_bound, pwave_bound  # noqa: E402,F401
+from bounds import eq21_bound, nrot_bond_stiffness as scaled_nrot_bond_stiffness, pwave_bound, tightest_bound  # noqa: E402,F401
 from dem.records import Record  # noqa: E402,F401
-from dem.stops import PeakDrop, SplitStop  # noqa: E402,F401
+from dem.stops import PeakDrop, SplitStop, clamps_connected  # noqa: E402,F401
 from dem.provenance import run_provenance  # noqa: E402  (plain Python: YADE is imported only by dem.provenance.provenance)
 from gengeo_packing import read_geo  # noqa: E402,F401
 
@@ -333,12 +333,11 @@ def beam_time_step(p, pos, radii, bonds, length_m):
     bound_network = beam_network_time_step(pos, radii, masses, bonds, E, p["poisson"])
     if p["dt_fraction"] > 1.0 and not p.get("allow_dt_above_bound", False):
         raise SystemExit(f"dt_fraction {p['dt_fraction']} > 1 without allow_dt_above_bound")
-    tightest = min(bound_eq21, bound_pwave, bound_network)
+    timestep = {"dt_fraction": p["dt_fraction"], "dt_bound_eq21": bound_eq21, "dt_bound_pwave": bound_pwave,
+                "dt_bound_network": bound_network}
+    tightest, timestep["dt_limited_by"] = tightest_bound(timestep)
     dt = p["dt_fraction"] * tightest
-    return dt, {"dt": dt, "dt_fraction": p["dt_fraction"], "dt_bound_eq21": bound_eq21,
-                "dt_bound_pwave": bound_pwave, "dt_bound_network": bound_network,
-                "dt_limited_by": ("network" if tightest == bound_network else
-                                  "eq21" if tightest == bound_eq21 else "pwave"),
+    return dt, {"dt": dt, **timestep,
                 "dt_rule": "dt = dt_fraction * min(Eq. 21, P-wave, Gershgorin bound of the bonded network with "
                            "ESyS's BrittleBeam constants)"}
 
@@ -435,7 +434,7 @@ def wall_contact_energy(sim, ids, radii_of, axis, wall_position, sign, normal_k)
 def nrot_bond_stiffness(normal_k, r1, r2, scaling=True):
     """ESyS's NRotBondPrms spring (Model/BondedInteraction.cpp): k = normalK effA/effL with effR = (R1+R2)/2,
     effA = effR^2 (no pi), effL = R1+R2 when scaling, else normalK: k = normalK (R1+R2)/4 or normalK."""
-    return normal_k * 0.25 * (r1 + r2) if scaling else normal_k + 0.0 * r1
+    return scaled_nrot_bond_stiffness(normal_k, r1, r2) if scaling else np.full(np.shape(r1), float(normal_k))
 
 
 def nrot_network_time_step(radii, masses, bonds, normal_k, scaling, glue_k=None, contact_k=None):
@@ -488,22 +487,3 @@ def write_geo(path, positions, radii, ids, tags, bonds, bbox_min, bbox_max):
             f.write(f"{int(ids[a])} {int(ids[b])} 0\n")
         f.write("EndConnect\n")
 
-
-def clamps_connected(bottom, top, intact):
-    """True while a path of intact bonds (pairs of rows) links the bottom clamp to the top clamp (union-find)."""
-    parent = {}
-
-    def find(i):
-        while parent.get(i, i) != i:
-            parent[i] = parent.get(parent[i], parent[i])
-            i = parent[i]
-        return i
-
-    for group in (bottom, top):
-        for i in group[1:]:
-            parent[find(i)] = find(group[0])
-    for a, b in intact:
-        ra, rb = find(a), find(b)
-        if ra != rb:
-            parent[ra] = rb
-    return find(bottom[0]) == find(top[0])

@@ -47,7 +47,7 @@ import numpy as np  # noqa: E402
 from esys_dem import (BondList, PeakDrop, Platens, Record, SplitStop, bonds_within,  # noqa: E402
                       clamps_connected, eq21_bound, field_sums, fill_fields, gengeo_scene, log,
                       nrot_network_time_step, provenance, pwave_bound, run_attributes, run_guarded, scene_arguments,
-                      step_until, write_geo)
+                      step_until, tightest_bound, write_geo)
 
 FIELDS = {"bonds_intact": ("pp_bonds", "count"), "E_bonds": ("pp_bonds", "potential_energy"),
           "Ek_linear": (None, "e_kin")}
@@ -100,16 +100,14 @@ def main(session):
                                                            contact_k=normal_k),
                 "dt_fraction": p["dt_fraction"]}
     if mass_mode == "density":
-        tightest = min(timestep["dt_bound_eq21"], timestep["dt_bound_pwave"], timestep["dt_bound_network"])
+        tightest, limited_by = tightest_bound(timestep)
     else:  # unit density in model units, not density_kg_m3: only the network bound (its masses) applies
-        tightest = timestep["dt_bound_network"]
+        tightest, limited_by = timestep["dt_bound_network"], "network"
     timestep["dt_stable"] = p["dt_fraction"] * tightest
     timestep["dt_resolution"] = p["max_strain_per_step"] * ly / (2.0 * speed)
     dt = min(timestep["dt_stable"], timestep["dt_resolution"])
     timestep["dt"] = dt
-    timestep["dt_limited_by"] = "strain resolution" if dt == timestep["dt_resolution"] else (
-        "network" if tightest == timestep["dt_bound_network"] else
-        "eq21" if tightest == timestep["dt_bound_eq21"] else "pwave")
+    timestep["dt_limited_by"] = "strain resolution" if dt == timestep["dt_resolution"] else limited_by
     timestep["dt_rule"] = ("dt = min(max_strain_per_step * ly / (2 v), dt_fraction * min(Eq. 21, P-wave, Gershgorin "
                            "bound of the bond network with ESyS's NRotBond springs, the contacts that may replace "
                            "them and the clamp glue)); with esys_mass 'geo' (unit model density) the network bound only")

@@ -75,9 +75,9 @@ def packing_id(spec):
 PACKINGS = {packing_id(spec): resolved_packing(spec) for spec in config["packings"].values()}
 
 
-def packing_file(name):
-    """Path of the packing named `name` in config['packings']."""
-    return f"{RESULTS}/packings/{packing_id(config['packings'][name])}.h5"
+def packing_file(name, ext="h5"):
+    """Path of the packing named `name` in config['packings'] (ext 'geo': GenGeo's own file beside it)."""
+    return f"{RESULTS}/packings/{packing_id(config['packings'][name])}.{ext}"
 
 
 def packing_args(wildcards):
@@ -202,8 +202,12 @@ def brazilian_packing(wildcards):
     return packing_file(wildcards.run_id)
 
 
+def brazilian_record(run_id, folder="runs/brazilian"):
+    return f"{RESULTS}/{folder}/{run_id}.h5"
+
+
 def brazilian_records():
-    return expand(f"{RESULTS}/runs/brazilian/{{run_id}}.h5", run_id=BRAZILIAN_RUNS)
+    return [brazilian_record(run_id) for run_id in BRAZILIAN_RUNS]
 
 
 def brazilian_outputs():
@@ -333,11 +337,14 @@ def stretching_run_params(wildcards):
     return json.dumps(run_params(config, wildcards.model, velocity), sort_keys=True)
 
 
+def stretching_record(model, velocity, folder="runs/stretching"):
+    return f"{RESULTS}/{folder}/{model}_v{stretching_velocity_label(velocity)}.h5"
+
+
 def stretching_records():
     if not scene_enabled("stretching"):
         return []
-    return [f"{RESULTS}/runs/stretching/{m}_v{stretching_velocity_label(v)}.h5"
-            for m in stretching_models() for v in stretching_velocities()]
+    return [stretching_record(m, v) for m in stretching_models() for v in stretching_velocities()]
 
 
 def stretching_analysis_params(wildcards=None):
@@ -741,11 +748,8 @@ def esys_brazilian_params(wildcards):
 
 def esys_stretching_params(wildcards):
     """The YADE stretching run's own parameters (SI; analysis.stretching.run_params), plus ESyS's (JSON)."""
-    from analysis.stretching import run_params
-
     engine_checked()
-    velocity = {stretching_velocity_label(v): v for v in stretching_velocities()}[wildcards.vlabel]
-    params = run_params(config, wildcards.model, velocity)
+    params = json.loads(stretching_run_params(wildcards))
     s = ENGINE["esys"]["stretching"]
     params.update({"esys_workers": ENGINE["esys"]["workers"], "esys_bond_scaling": s["bond_scaling"],
                    "esys_mass": s["mass"], "esys_clamp_k_factor": s["clamp_k_factor"],
@@ -775,7 +779,7 @@ def engine_yade_records():
 
 def engine_brazilian_records(engine):
     folder = "runs/esys/brazilian" if engine == "esys" else "runs/brazilian"
-    return [f"{RESULTS}/{folder}/{name}.h5" for name in ENGINE.get("brazilian", [])]
+    return [brazilian_record(name, folder) for name in ENGINE.get("brazilian", [])]
 
 
 def engine_stretching_cases():
@@ -785,7 +789,7 @@ def engine_stretching_cases():
 
 def engine_stretching_records(engine):
     folder = "runs/esys/stretching" if engine == "esys" else "runs/stretching"
-    return [f"{RESULTS}/{folder}/{m}_v{stretching_velocity_label(v)}.h5" for m, v in engine_stretching_cases()]
+    return [stretching_record(m, v, folder) for m, v in engine_stretching_cases()]
 
 
 def engine_outputs():

@@ -9,7 +9,7 @@ rule esys_uniaxial_compression_run:
     # One compression set in ESyS-Particle 2.3.5 on a GenGeo cylinder's .geo (esys_scripts/uniaxial_compression.py).
     input:
         packing=lambda wildcards: packing_file(wildcards.packing),
-        geo=lambda wildcards: os.path.splitext(packing_file(wildcards.packing))[0] + ".geo",
+        geo=lambda wildcards: packing_file(wildcards.packing, "geo"),
         scene="esys_scripts/uniaxial_compression.py",
         shared=ESYS_SHARED,
     output:
@@ -35,7 +35,7 @@ rule esys_brazilian_run:
     # One Brazilian disc in ESyS-Particle 2.3.5 on the GenGeo disc's .geo (esys_scripts/brazilian.py).
     input:
         packing=lambda wildcards: packing_file(wildcards.packing),
-        geo=lambda wildcards: os.path.splitext(packing_file(wildcards.packing))[0] + ".geo",
+        geo=lambda wildcards: packing_file(wildcards.packing, "geo"),
         scene="esys_scripts/brazilian.py",
         shared=ESYS_SHARED,
     output:
@@ -60,7 +60,7 @@ rule esys_stretching_run:
     # One stretching model at one clamp velocity in ESyS-Particle 2.3.5 on the GenGeo plate's .geo.
     input:
         packing=lambda wildcards: packing_file(config["stretching"]["packing"]),
-        geo=lambda wildcards: os.path.splitext(packing_file(config["stretching"]["packing"]))[0] + ".geo",
+        geo=lambda wildcards: packing_file(config["stretching"]["packing"], "geo"),
         scene="esys_scripts/stretching.py",
         shared=ESYS_SHARED,
     output:
@@ -95,9 +95,10 @@ rule engine_comparison_table:
         study=study_reference_files("table2_uniaxial_micro_macro_940.csv", "table4_uniaxial_micro_macro_2260.csv",
                                     "table6_uniaxial_potential_energy_shares.csv",
                                     "table7_uniaxial_kinetic_energy_shares.csv",
-                                    "table10_stretching_k_to_young.csv", "table11_stretching_strength_MPa.csv"),
-        code=["analysis/engine_comparison.py", "analysis/uniaxial.py", "analysis/brazilian.py",
-              "analysis/stretching.py", "analysis/tables.py"],
+                                    "table10_stretching_k_to_young.csv", "table11_stretching_strength_MPa.csv",
+                                    "table12_stretching_crack_types.csv"),
+        code=["analysis/engine_comparison.py", "analysis/uniaxial.py", "analysis/uniaxial_tables.py",
+              "analysis/brazilian.py", "analysis/stretching.py", "analysis/stretching_tables.py", "analysis/tables.py"],
     output:
         table=f"{RESULTS}/tables/engine_comparison.csv",
         table_md=f"{RESULTS}/tables/engine_comparison.md",

@@ -16,6 +16,14 @@ def pwave_bound(density, E, rmin):
     return rmin * math.sqrt(density / E)
 
 
+def tightest_bound(timestep):
+    """The smallest of a run's dt_bound_network, dt_bound_eq21 and dt_bound_pwave, and its name ('network',
+    'eq21', 'pwave'; on a tie the first of these)."""
+    name, value = min((("network", timestep["dt_bound_network"]), ("eq21", timestep["dt_bound_eq21"]),
+                       ("pwave", timestep["dt_bound_pwave"])), key=lambda bound: bound[1])
+    return value, name
+
+
 def nrot_bond_stiffness(normal_k, r1, r2):
     """Spring constant of an NRotBondPrms bond with scaling=True, as ESyS-Particle computes it.
 

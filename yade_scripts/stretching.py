@@ -32,8 +32,8 @@ from dem.packing_input import load_packing, packer_bond_pairs  # noqa: E402
 from dem.provenance import provenance  # noqa: E402
 from dem.records import Record  # noqa: E402
 from dem.run_loop import install_signal_handlers, run_until  # noqa: E402
-from dem.stops import PeakDrop, SplitStop  # noqa: E402
-from dem.time_step import choose_time_step, network_time_step  # noqa: E402
+from dem.stops import PeakDrop, SplitStop, clamps_connected  # noqa: E402
+from dem.time_step import choose_time_step, network_time_step, tightest_bound  # noqa: E402
 from dem.watchdog import Watchdog  # noqa: E402
 
 args, p = parse_args(extra=["packing"])
@@ -73,16 +73,14 @@ O.engines = O.engines[:-1] + drag + [O.engines[-1]]
 # --- time step: the stable one of the network as built, and the study's own step as a ceiling --------
 timestep["dt_bound_network_nrot"] = nrot_network_time_step(contact_young=normal_k, rotations=rotations)
 timestep["dt_bound_network_dem"] = network_time_step()  # skips clamp bonds: recorded for comparison only
-tightest = min(timestep["dt_bound_eq21"], timestep["dt_bound_pwave"], timestep["dt_bound_network_nrot"])
 timestep["dt_bound_network"] = timestep["dt_bound_network_nrot"]
+tightest, limited_by = tightest_bound(timestep)
 timestep["dt_stable"] = timestep["dt_fraction"] * tightest
 # Accuracy ceiling: the clamps move apart by at most `max_strain_per_step` x ly per step (the
 # study's 1e-5 s step gives 1e-5 at 5 mm/s), so bond breaking is followed at every velocity.
 timestep["dt_resolution"] = p["max_strain_per_step"] * ly / (2.0 * speed)
 timestep["dt"] = min(timestep["dt_stable"], timestep["dt_resolution"])
-timestep["dt_limited_by"] = "strain resolution" if timestep["dt"] == timestep["dt_resolution"] else (
-    "network" if tightest == timestep["dt_bound_network_nrot"] else
-    "eq21" if tightest == timestep["dt_bound_eq21"] else "pwave")
+timestep["dt_limited_by"] = "strain resolution" if timestep["dt"] == timestep["dt_resolution"] else limited_by
 timestep["dt_rule"] = ("dt = min(max_strain_per_step * ly / (2 v), dt_fraction * min(Eq. 21, P-wave, Gershgorin "
                        "bound of the bonded network with clamp bonds and later contact stiffness included))")
 O.dt = timestep["dt"]
@@ -128,26 +126,6 @@ alive = set(pairs)  # bonds not yet broken
 links = {"connected": True, "sample_cpu": 0.0}
 
 
-def find(parent, i):
-    while parent.get(i, i) != i:
-        parent[i] = parent.get(parent[i], parent[i])
-        i = parent[i]
-    return i
-
-
-def clamps_connected(intact):
-    """True while a path of intact bonds links the bottom clamp to the top clamp (union-find)."""
-    parent = {}
-    for group in (bottom, top):
-        for i in group[1:]:
-            parent[find(parent, i)] = find(parent, group[0])
-    for a, b in intact:
-        ra, rb = find(parent, a), find(parent, b)
-        if ra != rb:
-            parent[ra] = rb
-    return find(parent, bottom[0]) == find(parent, top[0])
-
-
 def sample():
     cpu = time.process_time()
     intact, e_bonds = set(), 0.0
@@ -179,7 +157,7 @@ def sample():
         break_time[k], break_strain[k] = O.time, strain
     alive.difference_update(lost)
     if lost:
-        links["connected"] = clamps_connected(alive)
+        links["connected"] = clamps_connected(bottom, top, alive)
     row = {"step": O.iter, "time": O.time, "strain": strain, "stress": 0.5 * (f_bottom - f_top) / area,
            "Ek_linear": ek, "E_bonds": e_bonds, "bonds_intact": len(intact),
            "bonds_broken": len(lost), "connected": 1.0 if links["connected"] else 0.0, "W_external": work["W"],

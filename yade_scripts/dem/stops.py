@@ -44,3 +44,24 @@ class SplitStop:
         if self.split_strain is not None and s["strain"] >= (1.0 + self.tail) * self.split_strain:
             return f"split: {self.how} at strain {self.split_strain:.4g}"
         return None
+
+
+def clamps_connected(bottom, top, intact):
+    """True while a path of intact bonds (pairs of ids) links the bottom clamp to the top clamp (union-find);
+    `bottom`, `top`: the clamps' ids (SplitStop's `connected`)."""
+    parent = {}
+
+    def find(i):
+        while parent.get(i, i) != i:
+            parent[i] = parent.get(parent[i], parent[i])
+            i = parent[i]
+        return i
+
+    for group in (bottom, top):
+        for i in group[1:]:
+            parent[find(i)] = find(group[0])
+    for a, b in intact:
+        ra, rb = find(a), find(b)
+        if ra != rb:
+            parent[ra] = rb
+    return find(bottom[0]) == find(top[0])

@@ -5,7 +5,7 @@ import math
 from yade import *  # noqa: F401,F403  (O, CohFrictPhys, engines... live in yade's namespace)
 
 # plain Python, shared with analysis/ (yade_scripts/ is on sys.path)
-from bounds import eq21_bound, pwave_bound  # noqa: E402
+from bounds import eq21_bound, pwave_bound, tightest_bound  # noqa: E402
 
 
 def choose_time_step(density, E, rmin, rmax, fraction, allow_above_bound=False):
@@ -62,12 +62,9 @@ def network_time_step():
 
 def apply_network_bound(timestep, allow_above_bound=False):
     """Lower dt to `dt_fraction` x the network bound where that is the tightest; record it."""
-    bound = network_time_step()
-    timestep["dt_bound_network"] = bound
-    tightest = min(timestep["dt_bound_eq21"], timestep["dt_bound_pwave"], bound)
+    timestep["dt_bound_network"] = network_time_step()
+    tightest, timestep["dt_limited_by"] = tightest_bound(timestep)
     timestep["dt"] = timestep["dt_fraction"] * tightest
-    timestep["dt_limited_by"] = ("network" if tightest == bound else
-                                 "eq21" if tightest == timestep["dt_bound_eq21"] else "pwave")
     timestep["dt_rule"] = ("dt = dt_fraction * min(Eq. 21 bound, YADE P-wave estimate, Gershgorin bound of "
                            "the bonded network); the first two are checked before YADE starts")
     O.dt = timestep["dt"]
