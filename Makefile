@@ -50,8 +50,8 @@ test: install
 	$(VENV)/bin/python -m pytest tests -v -ra
 
 bench: install
-	$(VENV)/bin/python analysis/benchmark.py --config $(CONFIG)
-	$(VENV)/bin/python analysis/bench_esys.py --config $(CONFIG)
+	$(VENV)/bin/python analysis/cost/benchmark.py --config $(CONFIG)
+	$(VENV)/bin/python analysis/cost/bench_esys.py --config $(CONFIG)
 
 # Error against run time: every scene's resolution ladder (results/tables/error_vs_runtime*.csv, README.md)
 ladder: install
@@ -71,7 +71,7 @@ tables: install
 
 # Planned jobs, core-hours and memory per rule before a cluster run: make estimate CONFIG=config/paper.yaml
 estimate: install
-	$(VENV)/bin/python -m analysis.estimate_cost --config $(CONFIG)
+	$(VENV)/bin/python -m analysis.cost.estimate --config $(CONFIG)
 
 lint: install
 	$(SNAKEMAKE) --lint --configfile $(CONFIG)

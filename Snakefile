@@ -32,38 +32,29 @@ include: "rules/calibration.smk"
 rule all:
     default_target: True
     input:
-        study_outputs(),
-        audit_outputs(),  # the study's settings against its stability bound (no YADE)
-        stability_outputs(),  # the stability sweep (docs/stability.md; about 6 minutes on one core)
+        study_targets(config),
+        audit.outputs(config),  # the study's settings against its stability bound (no YADE)
+        stability.outputs(config),  # the stability sweep (docs/stability.md; about 6 minutes on one core)
 
 
 rule study:
     # `snakemake study`: the scenes' runs and tables only (no audit, no stability sweep), e.g. on one's own
     # parameter sets and materials (README "Your own material", config/examples/own_material.yaml).
     input:
-        study_outputs(),
+        study_targets(config),
 
 
 rule calibrate:
     # `snakemake calibrate`: every calibration of config `calibration:` (README "Calibration", docs/calibration.md), e.g.
     # --configfile config/calibration_identify.yaml; not in the default target.
     input:
-        calibration_outputs() or calibration_none(),
+        calibration_targets(),
 
 
 rule tables:
-    # Rebuilds every table and figure from the records on disk; a missing record is an error, not a rerun.
+    # Rebuilds every table and figure from the records on disk; a missing record is an error, not a rerun: with this
+    # target the rule files define no rule that packs or simulates (TABLES_ONLY, rules/common.smk).
     input:
-        study_outputs(),
-        audit_outputs(),
-        stability_outputs(),
-
-
-# `snakemake tables`: only the rules that make tables and figures stay (as with --allowed-rules), so the
-# records are plain inputs: no simulation or packing reruns whatever changed in scripts, params or
-# yade.executable, and YADE is not needed (tests/test_tables_without_yade.py, docs/cluster.md).
-if "tables" in sys.argv[1:]:
-    _table_outputs = study_outputs() + audit_outputs() + stability_outputs()
-    for _rule in [r for r in workflow.rules if r.name not in ("all", "tables")]:
-        if not any(_rule.is_producer(f) for f in _table_outputs):
-            del workflow._rules[_rule.name]
+        study_targets(config),
+        audit.outputs(config),
+        stability.outputs(config),

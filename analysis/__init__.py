@@ -1,1 +1,21 @@
-"""Analysis of the YADE records: parsing, fits, tables and figures (runs in the workflow's venv)."""
+"""From finished records to the study's tables and figures (runs in the workflow's venv; runs no engine).
+
+Per scene, one module that reads its records (definitions, fits) and one that makes its tables, claims and figures:
+    records                      reading any record (YADE's or ESyS's): series and attributes
+    uniaxial, uniaxial_tables    compression: macro E and nu, energy shares (Tables 2-7)
+    brazilian, brazilian_tables  Brazilian disc: Pmax, d_c, Epot(d_c), sigma_t (Table 8, Figs. 17-23)
+    stretching, stretching_tables   stretching: macro E, strength, crack types (Tables 10-12)
+    calving, calving_tables      calving: receivers, impact, onsets (Tables 14-15)
+    tables                       the CSV and Markdown writers every table goes through
+Across scenes:
+    packings_table               every packing beside the study's count
+    radius_ratio                 macro/micro E against Rmax/Rmin
+    engine_comparison            ESyS-Particle beside YADE on the same packings
+    error_vs_runtime             the resolution ladder's errors against run time
+    stability_tables, energy_balance   the stability sweep; where the walls' work went
+    study_settings_audit         the study's own time steps against its bound
+    claims_change                every verdict before and after a change of the model
+    calibration, calibration_spec, calibration_gl   calibration: records side, shared definitions, GrainLearning side
+What runs YADE or ESyS-Particle itself to measure cost (benchmarks, the cost estimate, the leave-out measurement) is
+in analysis/cost/; which runs exist and their parameters, in plan/.
+"""

@@ -12,8 +12,8 @@ GrainLearning's own steps (proposals, weights, the stop rule) are analysis/calib
 values are the scenes' own (analysis/uniaxial.py, analysis/brazilian.py; analysis/calibration_spec.py lists them).
 Definitions:
 - pre-flight: a sample is a parameter set like any other: its micro parameters in the ranges of a parameter-set row
-  (config_check.PARAMETER_SET_RANGES, here in SI) and dt = dt_fraction x min(Eq. 21, P-wave) of its material on the
-  scene's packing, refused above the bound unless the scene's allow_dt_above_bound (config_check.dt_refusal).
+  (plan.uniaxial_compression.PARAMETER_SET_RANGES, here in SI) and dt = dt_fraction x min(Eq. 21, P-wave) of its material on the
+  scene's packing, refused above the bound unless the scene's allow_dt_above_bound (plan.checks.dt_refusal).
   A refused sample is not run and gets weight 0.
 - a sample has a value when every scene it needs gave a stable record ('ok') and, if peak_stress_Pa is a target,
   its compression run failed (stopped after its peak): the peak of a run that reached the strain cap is no strength.
@@ -34,7 +34,7 @@ import pandas as pd
 from analysis.calibration_spec import MATERIAL, TARGET_COLUMNS, TARGET_SCENES, calibrated
 
 RANGES = {"density": (0.0, None), "young_Pa": (0.0, None), "poisson": (-1.0, 0.5), "cohesion_Pa": (0.0, None),
-          "tan_angle": (None, None)}  # config_check.PARAMETER_SET_RANGES in SI: (lo exclusive, hi inclusive)
+          "tan_angle": (None, None)}  # plan.uniaxial_compression.PARAMETER_SET_RANGES in SI: (lo exclusive, hi inclusive)
 RECORD_PATH = re.compile(r".*/runs/(?P<scene>[a-z_]+)/(?P<sample>[A-Za-z0-9_]+)\.h5$")
 
 
@@ -51,7 +51,7 @@ def material_of(spec, row):
 
 # ------------------------------------------------------------------------------------------------- pre-flight
 def preflight_problems(spec, material):
-    from analysis.config_check import dt_refusal, time_step_bound
+    from plan.checks import dt_refusal, time_step_bound
 
     problems = []
     for p, (lo, hi) in RANGES.items():

@@ -1,6 +1,6 @@
 """What a calibration (config `calibration.<name>`) means: targets, micro parameters, defaults. Plain Python.
 
-Shared by the config check (analysis/config_check.py), the workflow (rules/common.smk), the record side
+Shared by the config check (plan/checks.py), the workflow (rules/common.smk), the record side
 (analysis/calibration.py, the workflow's venv) and the GrainLearning side (analysis/calibration_gl.py, .venv-gl):
 nothing here imports more than the standard library.
 
@@ -25,9 +25,6 @@ PARAMETERS = ["young_Pa", "poisson", "cohesion_Pa", "tan_angle"]
 MATERIAL = ["density"] + PARAMETERS  # what a run of either scene needs
 SCENES = ["uniaxial_compression", "brazilian"]
 DEFAULTS = {"ess_target": 0.3, "posterior_change_tol": None, "gmm_components": 2, "seed": 0}
-# parameter-set columns (config/uniaxial_parameter_sets.csv, study units) of each micro parameter
-SET_COLUMNS = {"density": "density_kg_m3", "young_Pa": "micro_young", "poisson": "micro_poisson",
-               "cohesion_Pa": "micro_cohesion", "tan_angle": "tan_angle"}
 
 
 def target_list():
@@ -52,9 +49,3 @@ def scenes_of(spec):
     """Scenes the calibration's targets need, in the order of SCENES."""
     needed = {TARGET_SCENES[t] for t in spec["targets"] if t in TARGET_SCENES}
     return [s for s in SCENES if s in needed]
-
-
-def truth_material(set_row, units):
-    """SI micro parameters of a parameter-set row (dict of CSV columns; `units`: uniaxial_compression.units)."""
-    factor = {"young_Pa": units["young_to_Pa"], "cohesion_Pa": units["cohesion_to_Pa"]}
-    return {p: float(set_row[SET_COLUMNS[p]]) * factor.get(p, 1.0) for p in MATERIAL}

@@ -222,32 +222,3 @@ def wave_speed(young, density, solid_fraction):
     if not (young > 0):
         return float("nan")
     return math.sqrt(young / (solid_fraction * density))
-
-
-RUN_KEYS = ("break_distance", "friction", "viscosity", "drag_bins", "bond_detection_factor", "clamp_gap",
-            "dt_fraction", "allow_dt_above_bound", "max_strain_per_step", "ramp_time_s", "record_strain",
-            "tail_fraction", "zero_stress_fraction", "zero_stress_strain", "calibration_drop_fraction",
-            "strain_cap", "max_steps")
-
-
-def run_params(config, model, velocity, rotations=False):
-    """Flat, SI parameters of one stretching run (what yade_scripts/stretching.py reads), from the config.
-
-    Used by rules/common.smk (stretching_run_params) and by analysis/bench_stretching.py.
-    """
-    scene = config["stretching"]
-    normal_k = scene["models"][model]
-    to_pa = scene["units"]["modulus_to_Pa"]
-    params = {k: scene[k] for k in RUN_KEYS}
-    params.update({
-        "model": model,
-        "normalK": normal_k,
-        "normalK_Pa": normal_k * to_pa,
-        "shearK_Pa": scene["shearK"] * to_pa,
-        "density": scene["density_kg_m3"],
-        "velocity": velocity,
-        "calibration": velocity == scene["calibration_velocity"],
-        "rotations": bool(rotations),
-        "seed": config["packings"][scene["packing"]]["seed"],
-    })
-    return params

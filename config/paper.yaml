@@ -5,7 +5,7 @@
 #   snakemake --profile profiles/slurm --configfile config/paper.yaml        # then submit (docs/cluster.md)
 #
 # Resources below come from `make estimate` with the throughput measured on a 2-core workstation
-# (analysis/throughput.csv); re-measure on the cluster's nodes before a large submission.
+# (analysis/cost/throughput.csv); re-measure on the cluster's nodes before a large submission.
 results_dir: results_paper
 
 yade:
@@ -14,7 +14,7 @@ yade:
 resources:
   # runtime in minutes per job (one core each), mem_mb per job. `make estimate CONFIG=config/paper.yaml` on
   # GenGeo packings at Appendix B's settings (insertFails 1000; counts estimated from the GenGeo packings
-  # measured here, `GenGeoModel` in analysis/estimate_cost.py, rough): the study's cylinder holds about
+  # measured here, `GenGeoModel` in analysis/cost/estimate.py, rough): the study's cylinder holds about
   # 580,000 spheres (the study reports about 100,000), its packing about 45 min; a compression run about
   # 120 core-hours expected (4,700 for the 39 sets, 24,000 if every set ran to the strain cap), 5 GB.
   # A run outlasts any single Slurm job: it saves a checkpoint every 30 min and resumes on each retry, so

@@ -7,7 +7,7 @@ LinDampingPrms).
 
 The plate is the GenGeo packing of the YADE run (box lx x ly x lz): its .geo (model units) is read by
 sim.readGeometry after the clamp particles are retagged in a copy (and, with `esys_bond_tolerance`, rebonded).
-Pulled along y. The run parameters are the YADE rule's JSON (SI; analysis.stretching.run_params) plus ESyS's:
+Pulled along y. The run parameters are the YADE rule's JSON (SI; plan.stretching.run_params) plus ESyS's:
 - NRotSphere particles (no rotations);
 - NRotBondPrms(normalK, breakDistance = break_distance, tag 0, scaling = esys_bond_scaling) on the bonds:
   k = normalK (R1+R2)/4 with scaling, normalK without (Model/BondedInteraction.cpp); equilibrium length R1+R2;

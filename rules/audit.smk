@@ -1,12 +1,12 @@
 # Audits of issue #6: the study's own settings against its stability bound (free: part of `all`), and
 # what leaving out what a scene does not need saves (`snakemake leave_out_savings`: short YADE runs).
-# Outputs and parameters: rules/common.smk (section 'Audits').
+# Outputs and inputs: plan/audit.py.
 
 
 rule study_settings_audit:
     # Every scene and parameter set of the study: dt as printed (Tables 1, 8, 9, 13) against Eq. 21 in SI.
     input:
-        study=study_reference_files("study_settings.yaml", "table2_uniaxial_micro_macro_940.csv",
+        study=reference_files(config, "study_settings.yaml", "table2_uniaxial_micro_macro_940.csv",
                                     "table4_uniaxial_micro_macro_2260.csv",
                                     "table7_uniaxial_kinetic_energy_shares.csv", "table10_stretching_k_to_young.csv"),
         code=["analysis/study_settings_audit.py", "yade_scripts/bounds.py"],  # the bounds the runs use
@@ -17,7 +17,7 @@ rule study_settings_audit:
         python=PYTHON,
         reference=lambda wildcards, input: os.path.dirname(input.study[0]),
         tables=lambda wildcards, output: os.path.dirname(output.table),
-        readings=json.dumps(audit_readings(config), sort_keys=True),  # a changed unit reading reruns it
+        readings=to_json(audit.readings(config)),  # a changed unit reading reruns it
     log:
         f"{RESULTS}/logs/study_settings_audit.log",
     benchmark:
@@ -33,12 +33,8 @@ rule leave_out_savings:
     # Wall time with and without each left-out item (short capped runs, min of 2), and the steps saved by
     # stopping at failure (from the records present under results_dir/runs, else the committed tables).
     input:
-        compression=packing_file(config["uniaxial_compression"]["packing"]),
-        brazilian=packing_file(config["brazilian"]["packings"][0]),
-        stretching=packing_file(config["stretching"]["packing"]),
-        ice=packing_file(config["calving"]["ice_packing"]),
-        water=calving_water_settled(),
-        code=["analysis/leave_out_savings.py", "yade_scripts/uniaxial_compression.py", "yade_scripts/brazilian.py",
+        **audit.leave_out_inputs(config),
+        code=["analysis/cost/leave_out_savings.py", "yade_scripts/uniaxial_compression.py", "yade_scripts/brazilian.py",
               "yade_scripts/stretching.py", "yade_scripts/calving.py", *DEM_PACKAGE],
     output:
         table=f"{RESULTS}/tables/leave_out_savings.csv",
@@ -50,7 +46,7 @@ rule leave_out_savings:
         tables=lambda wildcards, output: os.path.dirname(output.table),
         runs=f"{RESULTS}/runs",
         brazilian_run=config["brazilian"]["packings"][0],
-        config=json.dumps(config, sort_keys=True),  # the merged config (--configfile, --config)
+        config=to_json(config),  # the merged config (--configfile, --config)
     log:
         f"{RESULTS}/logs/leave_out_savings.log",
     benchmark:
@@ -59,7 +55,7 @@ rule leave_out_savings:
     resources:
         **resources_for("tables"),
     shell:
-        "{params.python} -m analysis.leave_out_savings --config-json {params.config:q} --tables {params.tables}"
+        "{params.python} -m analysis.cost.leave_out_savings --config-json {params.config:q} --tables {params.tables}"
         " --runs {params.runs} --compression-packing {input.compression} --brazilian-packing {input.brazilian}"
         " --brazilian-run-id {params.brazilian_run} --stretching-packing {input.stretching}"
         " --calving-ice {input.ice} --calving-water {input.water} --steps 3000 --repeat 3 > {log} 2>&1"
@@ -69,8 +65,8 @@ rule claims_before_after:
     # Every claim's verdict on our grown packings (the last such run, kept in tables/grown_packer/) beside
     # its verdict on the study's GenGeo packings (issue 11): a verdict that flips is a finding.
     input:
-        before=[f"{RESULTS}/tables/grown_packer/{scene}_claims.csv" for scene in claims_scenes()],
-        after=[f"{RESULTS}/tables/{scene}_claims.csv" for scene in claims_scenes()],
+        before=audit.grown_packer_claims(config),
+        after=audit.claims(config),
         code="analysis/claims_change.py",
     output:
         table=f"{RESULTS}/tables/claims_before_after.csv",

@@ -1,32 +1,37 @@
-rule brazilian_run:
-    # One disc of the Rmin set split between two plates (study Section 4.3, Table 8).
-    input:
-        packing=brazilian_packing,
-        scene="yade_scripts/brazilian.py",
-        shared=DEM_PACKAGE,
-    output:
-        record=f"{RESULTS}/runs/brazilian/{{run_id}}.h5",
-    params:
-        run=brazilian_run_params,
-        yade=YADE,
-    log:
-        f"{RESULTS}/logs/brazilian/{{run_id}}.log",
-    benchmark:
-        f"{RESULTS}/benchmarks/brazilian/{{run_id}}.tsv"
-    wildcard_constraints:
-        run_id="|".join(BRAZILIAN_RUNS) if BRAZILIAN_RUNS else "no_brazilian_runs",
-    threads: 1
-    resources:
-        **resources_for("brazilian_run"),
-    shell:
-        "{params.yade} -n -j{threads} -x {input.scene} --packing {input.packing}"
-        " --params {params.run:q} --out {output.record} > {log} 2>&1"
+# The Brazilian disc test (study Section 4.3): runs and parameters in plan/brazilian.py.
+
+
+if not TABLES_ONLY:
+
+    rule brazilian_run:
+        # One disc of the Rmin set split between two plates (study Section 4.3, Table 8).
+        input:
+            packing=lambda wildcards: packing_file(wildcards.run_id),
+            scene="yade_scripts/brazilian.py",
+            shared=DEM_PACKAGE,
+        output:
+            record=f"{RESULTS}/runs/brazilian/{{run_id}}.h5",
+        params:
+            run=get_run_params("brazilian"),
+            yade=YADE,
+        log:
+            f"{RESULTS}/logs/brazilian/{{run_id}}.log",
+        benchmark:
+            f"{RESULTS}/benchmarks/brazilian/{{run_id}}.tsv"
+        wildcard_constraints:
+            run_id=run_pattern(brazilian.runs(config)),
+        threads: 1
+        resources:
+            **resources_for("brazilian_run"),
+        shell:
+            "{params.yade} -n -j{threads} -x {input.scene} --packing {input.packing}"
+            " --params {params.run:q} --out {output.record} > {log} 2>&1"
 
 
 rule brazilian_tables:
     # Scaling table (Pmax, d_c, Epot(d_c), sigma_t, nucleation site per Rmin), claims and Figs. 17, 19-23.
     input:
-        records=brazilian_records(),
+        records=brazilian.records(config),
         code=["analysis/brazilian.py", "analysis/brazilian_tables.py"],
     output:
         scaling=f"{RESULTS}/tables/brazilian_scaling.csv",

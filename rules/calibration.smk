@@ -23,7 +23,7 @@ wildcard_constraints:
 
 checkpoint calibration_samples:
     input:
-        unpack(calibration_propose_inputs),
+        unpack(lambda wildcards: calibration.propose_inputs(config, wildcards.name, wildcards.batch)),
     output:
         samples=f"{CALIB}/{{name}}/{{batch}}/samples.csv",
     wildcard_constraints:
@@ -31,8 +31,8 @@ checkpoint calibration_samples:
     params:
         gl=GL_PYTHON,
         python=PYTHON,
-        propose=calibration_step_spec("samples", "seed", "gmm_components", "ess_target"),
-        preflight=calibration_step_spec("fixed", "scenes"),
+        propose=get_calibration_step_spec("samples", "seed", "gmm_components", "ess_target"),
+        preflight=get_calibration_step_spec("fixed", "scenes"),
         previous=lambda wildcards, input: (f"--weights {input.weights} --state {input.state}"
                                            if "weights" in input.keys() else ""),
     log:
@@ -48,53 +48,55 @@ checkpoint calibration_samples:
         " --proposed {output.samples}.proposed --out {output.samples} && rm {output.samples}.proposed) > {log} 2>&1"
 
 
-use rule uniaxial_compression_run as calibration_uniaxial_compression_run with:
-    input:
-        packing=calibration_packing("uniaxial_compression"),
-        scene="yade_scripts/uniaxial_compression.py",
-        shared=DEM_PACKAGE,
-    output:
-        record=f"{CALIB}/{{name}}/{{batch}}/runs/uniaxial_compression/{{sample}}.h5",
-    wildcard_constraints:
-        batch=r"iter\d+|truth|verify",
-    params:
-        run=calibration_uniaxial_params,
-        yade=YADE,
-    log:
-        f"{RESULTS}/logs/calibration/{{name}}/{{batch}}/uniaxial_compression/{{sample}}.log",
-    benchmark:
-        f"{RESULTS}/benchmarks/calibration/{{name}}/{{batch}}/uniaxial_compression/{{sample}}.tsv"
+if not TABLES_ONLY:
+
+    use rule uniaxial_compression_run as calibration_uniaxial_compression_run with:
+        input:
+            packing=get_calibration_packing("uniaxial_compression"),
+            scene="yade_scripts/uniaxial_compression.py",
+            shared=DEM_PACKAGE,
+        output:
+            record=f"{CALIB}/{{name}}/{{batch}}/runs/uniaxial_compression/{{sample}}.h5",
+        wildcard_constraints:
+            batch=r"iter\d+|truth|verify",
+        params:
+            run=lambda w: to_json(calibration.uniaxial_params(config, w.name, w.batch, w.sample)),
+            yade=YADE,
+        log:
+            f"{RESULTS}/logs/calibration/{{name}}/{{batch}}/uniaxial_compression/{{sample}}.log",
+        benchmark:
+            f"{RESULTS}/benchmarks/calibration/{{name}}/{{batch}}/uniaxial_compression/{{sample}}.tsv"
 
 
-use rule brazilian_run as calibration_brazilian_run with:
-    input:
-        packing=calibration_packing("brazilian"),
-        scene="yade_scripts/brazilian.py",
-        shared=DEM_PACKAGE,
-    output:
-        record=f"{CALIB}/{{name}}/{{batch}}/runs/brazilian/{{sample}}.h5",
-    wildcard_constraints:
-        batch=r"iter\d+|truth|verify",
-    params:
-        run=calibration_brazilian_params,
-        yade=YADE,
-    log:
-        f"{RESULTS}/logs/calibration/{{name}}/{{batch}}/brazilian/{{sample}}.log",
-    benchmark:
-        f"{RESULTS}/benchmarks/calibration/{{name}}/{{batch}}/brazilian/{{sample}}.tsv"
+    use rule brazilian_run as calibration_brazilian_run with:
+        input:
+            packing=get_calibration_packing("brazilian"),
+            scene="yade_scripts/brazilian.py",
+            shared=DEM_PACKAGE,
+        output:
+            record=f"{CALIB}/{{name}}/{{batch}}/runs/brazilian/{{sample}}.h5",
+        wildcard_constraints:
+            batch=r"iter\d+|truth|verify",
+        params:
+            run=lambda w: to_json(calibration.brazilian_params(config, w.name, w.batch, w.sample)),
+            yade=YADE,
+        log:
+            f"{RESULTS}/logs/calibration/{{name}}/{{batch}}/brazilian/{{sample}}.log",
+        benchmark:
+            f"{RESULTS}/benchmarks/calibration/{{name}}/{{batch}}/brazilian/{{sample}}.tsv"
 
 
 rule calibration_collect:
     # The macro values of a batch's samples, from their records (analysis/uniaxial.py, analysis/brazilian.py).
     input:
-        unpack(calibration_collect_inputs),
+        unpack(get_calibration_collect_inputs),
     output:
         outputs=f"{CALIB}/{{name}}/{{batch}}/outputs.csv",
     wildcard_constraints:
         batch=r"iter\d+|truth|verify",
     params:
         python=PYTHON,
-        spec=calibration_step_spec("targets", "scenes", "fixed"),
+        spec=get_calibration_step_spec("targets", "scenes", "fixed"),
         samples=lambda wildcards, input: f"--samples {input.samples}" if "samples" in input.keys() else "",
         records=calibration_input("records"),
     log:
@@ -111,12 +113,12 @@ rule calibration_collect:
 rule calibration_targets:
     # Target values and uncertainties (SI): the config's, or, for an identifiability check, the truth set's own run's.
     input:
-        unpack(calibration_targets_inputs),
+        unpack(lambda wildcards: calibration.targets_inputs(config, wildcards.name)),
     output:
         targets=f"{CALIB}/{{name}}/targets.csv",
     params:
         python=PYTHON,
-        spec=calibration_step_spec("targets", "truth"),
+        spec=get_calibration_step_spec("targets", "truth"),
         truth=lambda wildcards, input: f"--truth {input.truth}" if "truth" in input.keys() else "",
     log:
         f"{RESULTS}/logs/calibration/{{name}}/targets.log",
@@ -130,7 +132,7 @@ rule calibration_targets:
 checkpoint calibration_update:
     # GrainLearning's inference on one iteration (IterativeBayesianFilter.run_inference) and its stop rule.
     input:
-        unpack(calibration_update_inputs),
+        unpack(lambda wildcards: calibration.update_inputs(config, wildcards.name, wildcards.batch)),
     output:
         weights=f"{CALIB}/{{name}}/{{batch}}/weights.csv",
         state=f"{CALIB}/{{name}}/{{batch}}/state.json",
@@ -138,7 +140,7 @@ checkpoint calibration_update:
         batch=r"iter\d+",
     params:
         gl=GL_PYTHON,
-        spec=calibration_step_spec("samples", "ess_target", "posterior_change_tol", "gmm_components"),
+        spec=get_calibration_step_spec("samples", "ess_target", "posterior_change_tol", "gmm_components"),
         previous=lambda wildcards, input: (f"--previous-state {input.previous_state}"
                                            if "previous_state" in input.keys() else ""),
     log:
@@ -156,7 +158,7 @@ checkpoint calibration_update:
 rule calibration_posterior:
     # Every iteration's samples (iterations.csv), the posterior (posterior.csv) and the figure of samples per iteration.
     input:
-        unpack(calibration_posterior_inputs),
+        unpack(get_calibration_posterior_inputs),
         code="analysis/calibration.py",
     output:
         iterations=f"{CALIB}/{{name}}/iterations.csv",
@@ -164,7 +166,7 @@ rule calibration_posterior:
         figure=report(f"{RESULTS}/figures/calibration_{{name}}.png", category="Calibration"),
     params:
         python=PYTHON,
-        spec=calibration_step_spec("samples", "max_iterations", "truth_material", "ess_target", "seed",
+        spec=get_calibration_step_spec("samples", "max_iterations", "truth_material", "ess_target", "seed",
                                    "gmm_components"),
         weights=calibration_input("weights"),
         states=calibration_input("states"),
@@ -189,7 +191,7 @@ checkpoint calibration_verify_samples:
         samples=f"{CALIB}/{{name}}/verify/samples.csv",
     params:
         python=PYTHON,
-        spec=calibration_step_spec("fixed", "scenes"),
+        spec=get_calibration_step_spec("fixed", "scenes"),
     log:
         f"{RESULTS}/logs/calibration/{{name}}/verify/samples.log",
     resources:
@@ -202,14 +204,14 @@ checkpoint calibration_verify_samples:
 rule calibration_table:
     # The verification run's macro values beside the targets, the posterior beside the truth (if known), relative errors.
     input:
-        unpack(calibration_table_inputs),
+        unpack(get_calibration_table_inputs),
         code=["analysis/calibration.py", "analysis/tables.py"],
     output:
         table=report(f"{RESULTS}/tables/calibration_{{name}}.csv", category="Calibration"),
         table_md=f"{RESULTS}/tables/calibration_{{name}}.md",
     params:
         python=PYTHON,
-        spec=calibration_step_spec("samples", "truth", "scenes"),
+        spec=get_calibration_step_spec("samples", "truth", "scenes"),
         targets=calibration_input("targets"),
         posterior=calibration_input("posterior"),
         iterations=calibration_input("iterations"),

@@ -1,57 +1,62 @@
-rule calving_settle:
-    # The water settled under gravity in its tank before any ice is placed; cached like a packing.
-    input:
-        packing=packing_file(config["calving"]["water_packing"]) if scene_enabled("calving") else [],
-        scene="yade_scripts/calving_settle.py",
-        shared=DEM_PACKAGE,
-    output:
-        settled=calving_water_settled() if scene_enabled("calving") else [],
-    params:
-        run=calving_settle_params,
-        yade=YADE,
-    log:
-        f"{RESULTS}/logs/calving/settle.log",
-    benchmark:
-        f"{RESULTS}/benchmarks/calving/settle.tsv"
-    threads: 1
-    resources:
-        **resources_for("calving_settle"),
-    shell:
-        "{params.yade} -n -j{threads} -x {input.scene} --packing {input.packing}"
-        " --params {params.run:q} --out {output.settled} > {log} 2>&1"
+# Glacier calving (study Section 5): scenarios and parameters in plan/calving.py.
 
 
-rule calving_run:
-    # One scenario (fall height x overhang): break-off, fall, impact, receivers in water and ice.
-    input:
-        ice=packing_file(config["calving"]["ice_packing"]) if scene_enabled("calving") else [],
-        water=calving_water_settled() if scene_enabled("calving") else [],
-        scene=["yade_scripts/calving.py", "yade_scripts/calving_receivers.py"],
-        shared=DEM_PACKAGE,
-    output:
-        record=f"{RESULTS}/runs/calving/{{scenario}}.h5",
-    wildcard_constraints:
-        scenario=r"h[0-9.]+_L[0-9.]+",
-    params:
-        run=calving_run_params,
-        yade=YADE,
-    log:
-        f"{RESULTS}/logs/calving/{{scenario}}.log",
-    benchmark:
-        f"{RESULTS}/benchmarks/calving/{{scenario}}.tsv"
-    threads: 1
-    resources:
-        **resources_for("calving_run"),
-    shell:
-        "{params.yade} -n -j{threads} -x {input.scene[0]} --ice {input.ice} --water {input.water}"
-        " --params {params.run:q} --out {output.record} > {log} 2>&1"
+if not TABLES_ONLY:
+
+    rule calving_settle:
+        # The water settled under gravity in its tank before any ice is placed; cached like a packing.
+        input:
+            packing=scene_packing("calving", "water_packing"),
+            scene="yade_scripts/calving_settle.py",
+            shared=DEM_PACKAGE,
+        output:
+            settled=calving.water_settled(config) if enabled(config, "calving") else [],
+        params:
+            run=get_calving_settle_params,
+            yade=YADE,
+        log:
+            f"{RESULTS}/logs/calving/settle.log",
+        benchmark:
+            f"{RESULTS}/benchmarks/calving/settle.tsv"
+        threads: 1
+        resources:
+            **resources_for("calving_settle"),
+        shell:
+            "{params.yade} -n -j{threads} -x {input.scene} --packing {input.packing}"
+            " --params {params.run:q} --out {output.settled} > {log} 2>&1"
+
+
+    rule calving_run:
+        # One scenario (fall height x overhang): break-off, fall, impact, receivers in water and ice.
+        input:
+            ice=scene_packing("calving", "ice_packing"),
+            water=calving.water_settled(config) if enabled(config, "calving") else [],
+            scene=calving.SCRIPTS,
+            shared=DEM_PACKAGE,
+        output:
+            record=f"{RESULTS}/runs/calving/{{scenario}}.h5",
+        wildcard_constraints:
+            scenario=r"h[0-9.]+_L[0-9.]+",
+        params:
+            run=get_calving_params,
+            yade=YADE,
+        log:
+            f"{RESULTS}/logs/calving/{{scenario}}.log",
+        benchmark:
+            f"{RESULTS}/benchmarks/calving/{{scenario}}.tsv"
+        threads: 1
+        resources:
+            **resources_for("calving_run"),
+        shell:
+            "{params.yade} -n -j{threads} -x {input.scene[0]} --ice {input.ice} --water {input.water}"
+            " --params {params.run:q} --out {output.record} > {log} 2>&1"
 
 
 rule calving_tables:
     # Receiver table beside the study's Tables 14 and 15, impact times, claims, seismograms and snapshots.
     input:
-        records=calving_records(),
-        study=study_reference_files("table14_calving_water_receivers.csv", "table15_calving_glacier_receivers.csv"),
+        records=calving.records(config),
+        study=reference_files(config, "table14_calving_water_receivers.csv", "table15_calving_glacier_receivers.csv"),
         code=["analysis/calving.py", "analysis/calving_tables.py"],
     output:
         receivers=f"{RESULTS}/tables/calving_receivers.csv",
@@ -59,15 +64,13 @@ rule calving_tables:
         impact=f"{RESULTS}/tables/calving_impact.csv",
         impact_md=f"{RESULTS}/tables/calving_impact.md",
         claims=f"{RESULTS}/tables/calving_claims.csv",
-        figures=calving_figures(),
+        figures=calving.figures(config),
     params:
         reference=lambda wildcards, input: os.path.dirname(input.study[0]),
         tables=lambda wildcards, output: os.path.dirname(output.claims),
         figures=lambda wildcards, output: os.path.dirname(output.figures[0]),
         python=PYTHON,
-        main_event_fraction=config["calving"]["analysis"]["main_event_fraction"] if scene_enabled("calving") else 0,
-        onset_threshold=(config["calving"]["analysis"]["onset_threshold_g"] * config["calving"]["gravity"]
-                         if scene_enabled("calving") else 0),
+        **(calving.analysis_params(config) if enabled(config, "calving") else {"main_event_fraction": 0, "onset_threshold": 0}),
     log:
         f"{RESULTS}/logs/calving_tables.log",
     benchmark:

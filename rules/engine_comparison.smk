@@ -2,97 +2,99 @@
 # stretching scenes on the same GenGeo packings (.geo) and parameters as the YADE runs, one table with the
 # study's, ESyS's and YADE's numbers.
 # `snakemake engine_comparison` (not in the default target; README gives its time).
-# Parameters, inputs and checks: rules/common.smk (section 'Engine comparison').
+# Cases, parameters and records: plan/engine_comparison.py; checks: plan/checks.py (engine_problems).
 
 
-rule esys_uniaxial_compression_run:
-    # One compression set in ESyS-Particle 2.3.5 on a GenGeo cylinder's .geo (esys_scripts/uniaxial_compression.py).
-    input:
-        packing=lambda wildcards: packing_file(wildcards.packing),
-        geo=lambda wildcards: packing_file(wildcards.packing, "geo"),
-        scene="esys_scripts/uniaxial_compression.py",
-        shared=ESYS_SHARED,
-    output:
-        record=f"{RESULTS}/runs/esys/uniaxial_compression/{{packing}}/{{set_id}}.h5",
-    params:
-        run=esys_run_params,
-        **ESYS_LAUNCH_PARAMS,
-    log:
-        f"{RESULTS}/logs/esys/uniaxial_compression/{{packing}}/{{set_id}}.log",
-    benchmark:
-        f"{RESULTS}/benchmarks/esys/uniaxial_compression/{{packing}}/{{set_id}}.tsv"
-    wildcard_constraints:
-        packing="[^/]+",
-    # the master shares its first worker's core (esys_scripts/launch.py)
-    threads: lambda wildcards: ENGINE["esys"]["workers"]
-    resources:
-        **resources_for("uniaxial_compression_run"),
-    shell:
-        ESYS_LAUNCH
+if not TABLES_ONLY:
+
+    rule esys_uniaxial_compression_run:
+        # One compression set in ESyS-Particle 2.3.5 on a GenGeo cylinder's .geo (esys_scripts/uniaxial_compression.py).
+        input:
+            packing=lambda wildcards: packing_file(wildcards.packing),
+            geo=lambda wildcards: packing_file(wildcards.packing, "geo"),
+            scene="esys_scripts/uniaxial_compression.py",
+            shared=ESYS_SHARED,
+        output:
+            record=f"{RESULTS}/runs/esys/uniaxial_compression/{{packing}}/{{set_id}}.h5",
+        params:
+            run=get_esys_compression_params,
+            **ESYS_LAUNCH_PARAMS,
+        log:
+            f"{RESULTS}/logs/esys/uniaxial_compression/{{packing}}/{{set_id}}.log",
+        benchmark:
+            f"{RESULTS}/benchmarks/esys/uniaxial_compression/{{packing}}/{{set_id}}.tsv"
+        wildcard_constraints:
+            packing="[^/]+",
+        # the master shares its first worker's core (esys_scripts/launch.py)
+        threads: lambda wildcards: engine_comparison.esys(config)["workers"]
+        resources:
+            **resources_for("uniaxial_compression_run"),
+        shell:
+            ESYS_LAUNCH
 
 
-rule esys_brazilian_run:
-    # One Brazilian disc in ESyS-Particle 2.3.5 on the GenGeo disc's .geo (esys_scripts/brazilian.py).
-    input:
-        packing=lambda wildcards: packing_file(wildcards.packing),
-        geo=lambda wildcards: packing_file(wildcards.packing, "geo"),
-        scene="esys_scripts/brazilian.py",
-        shared=ESYS_SHARED,
-    output:
-        record=f"{RESULTS}/runs/esys/brazilian/{{packing}}.h5",
-    params:
-        run=esys_brazilian_params,
-        **ESYS_LAUNCH_PARAMS,
-    log:
-        f"{RESULTS}/logs/esys/brazilian/{{packing}}.log",
-    benchmark:
-        f"{RESULTS}/benchmarks/esys/brazilian/{{packing}}.tsv"
-    wildcard_constraints:
-        packing="[^/]+",
-    threads: lambda wildcards: ENGINE["esys"]["workers"]
-    resources:
-        **resources_for("brazilian_run"),
-    shell:
-        ESYS_LAUNCH
+    rule esys_brazilian_run:
+        # One Brazilian disc in ESyS-Particle 2.3.5 on the GenGeo disc's .geo (esys_scripts/brazilian.py).
+        input:
+            packing=lambda wildcards: packing_file(wildcards.packing),
+            geo=lambda wildcards: packing_file(wildcards.packing, "geo"),
+            scene="esys_scripts/brazilian.py",
+            shared=ESYS_SHARED,
+        output:
+            record=f"{RESULTS}/runs/esys/brazilian/{{packing}}.h5",
+        params:
+            run=get_esys_brazilian_params,
+            **ESYS_LAUNCH_PARAMS,
+        log:
+            f"{RESULTS}/logs/esys/brazilian/{{packing}}.log",
+        benchmark:
+            f"{RESULTS}/benchmarks/esys/brazilian/{{packing}}.tsv"
+        wildcard_constraints:
+            packing="[^/]+",
+        threads: lambda wildcards: engine_comparison.esys(config)["workers"]
+        resources:
+            **resources_for("brazilian_run"),
+        shell:
+            ESYS_LAUNCH
 
 
-rule esys_stretching_run:
-    # One stretching model at one clamp velocity in ESyS-Particle 2.3.5 on the GenGeo plate's .geo.
-    input:
-        packing=lambda wildcards: packing_file(config["stretching"]["packing"]),
-        geo=lambda wildcards: packing_file(config["stretching"]["packing"], "geo"),
-        scene="esys_scripts/stretching.py",
-        shared=ESYS_SHARED,
-    output:
-        record=f"{RESULTS}/runs/esys/stretching/{{model}}_v{{vlabel}}.h5",
-    params:
-        run=esys_stretching_params,
-        **ESYS_LAUNCH_PARAMS,
-    log:
-        f"{RESULTS}/logs/esys/stretching/{{model}}_v{{vlabel}}.log",
-    benchmark:
-        f"{RESULTS}/benchmarks/esys/stretching/{{model}}_v{{vlabel}}.tsv"
-    wildcard_constraints:
-        model="[A-Za-z0-9]+",
-        vlabel="[0-9.]+",
-    threads: lambda wildcards: ENGINE["esys"]["workers"]
-    resources:
-        **resources_for("stretching_run"),
-    shell:
-        ESYS_LAUNCH
+    rule esys_stretching_run:
+        # One stretching model at one clamp velocity in ESyS-Particle 2.3.5 on the GenGeo plate's .geo.
+        input:
+            packing=lambda wildcards: packing_file(config["stretching"]["packing"]),
+            geo=lambda wildcards: packing_file(config["stretching"]["packing"], "geo"),
+            scene="esys_scripts/stretching.py",
+            shared=ESYS_SHARED,
+        output:
+            record=f"{RESULTS}/runs/esys/stretching/{{model}}_v{{vlabel}}.h5",
+        params:
+            run=get_esys_stretching_params,
+            **ESYS_LAUNCH_PARAMS,
+        log:
+            f"{RESULTS}/logs/esys/stretching/{{model}}_v{{vlabel}}.log",
+        benchmark:
+            f"{RESULTS}/benchmarks/esys/stretching/{{model}}_v{{vlabel}}.tsv"
+        wildcard_constraints:
+            model="[A-Za-z0-9]+",
+            vlabel="[0-9.]+",
+        threads: lambda wildcards: engine_comparison.esys(config)["workers"]
+        resources:
+            **resources_for("stretching_run"),
+        shell:
+            ESYS_LAUNCH
 
 
 rule engine_comparison_table:
     # Per case and quantity the study's, ESyS's and YADE's numbers: compression macro E/micro E, macro nu, peak
     # stress, outcome, energy shares; Brazilian Pmax, d_c; stretching macro E, strength.
     input:
-        esys=engine_esys_records(),
-        yade=engine_yade_records(),
-        brazilian_esys=engine_brazilian_records("esys"),
-        brazilian_yade=engine_brazilian_records("yade"),
-        stretching_esys=engine_stretching_records("esys"),
-        stretching_yade=engine_stretching_records("yade"),
-        study=study_reference_files("table2_uniaxial_micro_macro_940.csv", "table4_uniaxial_micro_macro_2260.csv",
+        esys=engine_comparison.compression_records(config, "esys"),
+        yade=engine_comparison.compression_records(config, "yade"),
+        brazilian_esys=engine_comparison.brazilian_records(config, "esys"),
+        brazilian_yade=engine_comparison.brazilian_records(config, "yade"),
+        stretching_esys=engine_comparison.stretching_records(config, "esys"),
+        stretching_yade=engine_comparison.stretching_records(config, "yade"),
+        study=reference_files(config, "table2_uniaxial_micro_macro_940.csv", "table4_uniaxial_micro_macro_2260.csv",
                                     "table6_uniaxial_potential_energy_shares.csv",
                                     "table7_uniaxial_kinetic_energy_shares.csv",
                                     "table10_stretching_k_to_young.csv", "table11_stretching_strength_MPa.csv",
@@ -105,7 +107,7 @@ rule engine_comparison_table:
     params:
         python=PYTHON,
         reference=lambda wildcards, input: os.path.dirname(input.study[0]),
-        cases=lambda wildcards: json.dumps([[p, radius_ratio_of(p), s] for p, s in engine_cases()]),
+        cases=lambda wildcards: json.dumps(engine_comparison.case_table(config)),
         young_fit=lambda wildcards: json.dumps(config["stretching"]["young_fit"]),
         opt=lambda wildcards, input: " ".join(
             f"--{key.replace('_', '-')} " + " ".join(getattr(input, key))
@@ -126,4 +128,4 @@ rule engine_comparison_table:
 rule engine_comparison:
     # `snakemake engine_comparison`: the ESyS runs, the YADE runs they are compared with, and the table
     input:
-        engine_outputs(),
+        engine_comparison.outputs(config),

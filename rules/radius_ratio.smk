@@ -1,30 +1,32 @@
 # The radius-ratio question (issue 11): macro/micro E and macro nu of compression parameter sets on GenGeo
 # cylinders of Rmax/Rmin 3, 5 and 10 (the study's 0.3-3.0 mm). Each run is the compression run rule on
-# another packing; parameters and outputs in rules/common.smk (section 'Radius-ratio question').
+# another packing; parameters and outputs in plan/radius_ratio.py.
 
 
-use rule uniaxial_compression_run as radius_ratio_run with:
-    input:
-        packing=lambda wildcards: packing_file(wildcards.packing),
-        scene="yade_scripts/uniaxial_compression.py",
-        shared=DEM_PACKAGE,
-    output:
-        record=f"{RESULTS}/runs/radius_ratio/{{packing}}/{{set_id}}.h5",
-    params:
-        run=radius_ratio_run_params,
-        yade=YADE,
-    log:
-        f"{RESULTS}/logs/radius_ratio/{{packing}}/{{set_id}}.log",
-    benchmark:
-        f"{RESULTS}/benchmarks/radius_ratio/{{packing}}/{{set_id}}.tsv"
-    wildcard_constraints:
-        packing="[^/]+",
+if not TABLES_ONLY:
+
+    use rule uniaxial_compression_run as radius_ratio_run with:
+        input:
+            packing=lambda wildcards: packing_file(wildcards.packing),
+            scene="yade_scripts/uniaxial_compression.py",
+            shared=DEM_PACKAGE,
+        output:
+            record=f"{RESULTS}/runs/radius_ratio/{{packing}}/{{set_id}}.h5",
+        params:
+            run=get_radius_ratio_params,
+            yade=YADE,
+        log:
+            f"{RESULTS}/logs/radius_ratio/{{packing}}/{{set_id}}.log",
+        benchmark:
+            f"{RESULTS}/benchmarks/radius_ratio/{{packing}}/{{set_id}}.tsv"
+        wildcard_constraints:
+            packing="[^/]+",
 
 
 rule radius_ratio_tables:
     input:
-        records=radius_ratio_records(),
-        study=study_reference_files("table2_uniaxial_micro_macro_940.csv", "table4_uniaxial_micro_macro_2260.csv"),
+        records=radius_ratio.records(config),
+        study=reference_files(config, "table2_uniaxial_micro_macro_940.csv", "table4_uniaxial_micro_macro_2260.csv"),
         code=["analysis/radius_ratio.py", "analysis/uniaxial.py", "analysis/tables.py"],
     output:
         summary=f"{RESULTS}/tables/uniaxial_radius_ratio.csv",
@@ -51,4 +53,4 @@ rule radius_ratio_tables:
 rule radius_ratio:
     # `snakemake radius_ratio`: the runs and the table (not in the default target; README gives its time)
     input:
-        radius_ratio_outputs(),
+        radius_ratio.outputs(config),

@@ -3,41 +3,43 @@
 # material and the packing's radius range; then results/tables/stability.csv (+ .md).
 #   snakemake --profile profiles/default stability
 
-# Parameters and input functions: rules/common.smk (section 'Stability sweep').
+# Runs and parameters: plan/stability.py.
 
 
-use rule uniaxial_compression_run as stability_run with:
-    # One short compression run of the sweep; a blow-up is stopped by the watchdog and recorded 'unstable'.
-    input:
-        packing=packing_file(STABILITY["packing"]) if STABILITY_RUNS else [],
-        scene="yade_scripts/uniaxial_compression.py",
-        shared=DEM_PACKAGE,
-    output:
-        record=f"{RESULTS}/runs/stability/{{run}}.h5",
-    params:
-        run=stability_run_params,
-        yade=YADE,
-    log:
-        f"{RESULTS}/logs/stability/{{run}}.log",
-    benchmark:
-        f"{RESULTS}/benchmarks/stability/{{run}}.tsv"
-    wildcard_constraints:
-        run=STABILITY_RUN_PATTERN,
-    resources:
-        **resources_for("stability_run"),
+if not TABLES_ONLY:
+
+    use rule uniaxial_compression_run as stability_run with:
+        # One short compression run of the sweep; a blow-up is stopped by the watchdog and recorded 'unstable'.
+        input:
+            packing=packing_file(config["stability"]["packing"]) if stability.runs(config) else [],
+            scene="yade_scripts/uniaxial_compression.py",
+            shared=DEM_PACKAGE,
+        output:
+            record=f"{RESULTS}/runs/stability/{{run}}.h5",
+        params:
+            run=get_stability_params,
+            yade=YADE,
+        log:
+            f"{RESULTS}/logs/stability/{{run}}.log",
+        benchmark:
+            f"{RESULTS}/benchmarks/stability/{{run}}.tsv"
+        wildcard_constraints:
+            run=stability.run_pattern(config),
+        resources:
+            **resources_for("stability_run"),
 
 
 rule stability_table:
     # case, dt, bounds, ratios, energy imbalance, steps to detection against 1 % of the planned steps, verdict.
     input:
-        records=stability_records(),
+        records=stability.records(config),
         code=["analysis/stability_tables.py", "analysis/energy_balance.py"],
     output:
         table=f"{RESULTS}/tables/stability.csv",
         table_md=f"{RESULTS}/tables/stability.md",
     params:
         python=PYTHON,
-        tolerance=STABILITY.get("imbalance_tolerance", 0.01),
+        tolerance=stability.section(config).get("imbalance_tolerance", 0.01),
     log:
         f"{RESULTS}/logs/stability_table.log",
     benchmark:
@@ -52,4 +54,4 @@ rule stability_table:
 rule stability:
     # The sweep alone: `snakemake --profile profiles/default stability`.
     input:
-        stability_outputs(),
+        stability.outputs(config),

@@ -1,43 +1,48 @@
-rule stretching_run:
-    # One model of Table 10 pulled at one clamp velocity until the plate splits (docs/stretching.md).
-    input:
-        packing=packing_file(config["stretching"]["packing"]) if scene_enabled("stretching") else [],
-        scene="yade_scripts/stretching.py",
-        shared=DEM_PACKAGE,
-    output:
-        record=f"{RESULTS}/runs/stretching/{{model}}_v{{vlabel}}.h5",
-    wildcard_constraints:
-        model="[A-Za-z0-9]+",
-        vlabel="[0-9.]+",
-    params:
-        run=stretching_run_params,
-        yade=YADE,
-    log:
-        f"{RESULTS}/logs/stretching/{{model}}_v{{vlabel}}.log",
-    benchmark:
-        f"{RESULTS}/benchmarks/stretching/{{model}}_v{{vlabel}}.tsv"
-    threads: 1
-    resources:
-        **resources_for("stretching_run"),
-    shell:
-        "{params.yade} -n -j{threads} -x {input.scene} --packing {input.packing}"
-        " --params {params.run:q} --out {output.record} > {log} 2>&1"
+# Uniaxial stretching (study Section 4.4): runs and parameters in plan/stretching.py.
+
+
+if not TABLES_ONLY:
+
+    rule stretching_run:
+        # One model of Table 10 pulled at one clamp velocity until the plate splits (docs/stretching.md).
+        input:
+            packing=scene_packing("stretching"),
+            scene="yade_scripts/stretching.py",
+            shared=DEM_PACKAGE,
+        output:
+            record=f"{RESULTS}/runs/stretching/{{model}}_v{{vlabel}}.h5",
+        wildcard_constraints:
+            model="[A-Za-z0-9]+",
+            vlabel="[0-9.]+",
+        params:
+            run=get_stretching_params,
+            yade=YADE,
+        log:
+            f"{RESULTS}/logs/stretching/{{model}}_v{{vlabel}}.log",
+        benchmark:
+            f"{RESULTS}/benchmarks/stretching/{{model}}_v{{vlabel}}.tsv"
+        threads: 1
+        resources:
+            **resources_for("stretching_run"),
+        shell:
+            "{params.yade} -n -j{threads} -x {input.scene} --packing {input.packing}"
+            " --params {params.run:q} --out {output.record} > {log} 2>&1"
 
 
 rule stretching_tables:
     # Tables 10-12 analogs and the Section 4.4.3 claims beside the study's numbers, and Figs. 32-46 analogs.
     input:
-        records=stretching_records(),
-        study=study_reference_files("table10_stretching_k_to_young.csv", "table11_stretching_strength_MPa.csv",
+        records=stretching.records(config),
+        study=reference_files(config, "table10_stretching_k_to_young.csv", "table11_stretching_strength_MPa.csv",
                                     "table12_stretching_crack_types.csv"),
         code=["analysis/stretching.py", "analysis/stretching_tables.py"],
     output:
-        stretching_outputs(),
+        stretching.outputs(config),
     params:
         reference=lambda wildcards, input: os.path.dirname(input.study[0]),
         tables=lambda wildcards, output: os.path.dirname(output[0]),
         figures=lambda wildcards, output: os.path.dirname(output[-1]),
-        analysis=stretching_analysis_params,
+        analysis=to_json(stretching.analysis_params(config)),
         python=PYTHON,
     log:
         f"{RESULTS}/logs/stretching_tables.log",

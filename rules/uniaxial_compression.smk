@@ -1,32 +1,37 @@
-rule uniaxial_compression_run:
-    # One parameter set of the study's Tables 2 and 4 compressed to failure (or the strain cap).
-    input:
-        packing=packing_file(config["uniaxial_compression"]["packing"]) if scene_enabled("uniaxial_compression") else [],
-        scene="yade_scripts/uniaxial_compression.py",
-        shared=DEM_PACKAGE,
-    output:
-        record=f"{RESULTS}/runs/uniaxial_compression/{{set_id}}.h5",
-    params:
-        run=uniaxial_run_params,
-        yade=YADE,
-    log:
-        f"{RESULTS}/logs/uniaxial_compression/{{set_id}}.log",
-    benchmark:
-        f"{RESULTS}/benchmarks/uniaxial_compression/{{set_id}}.tsv"
-    threads: 1
-    resources:
-        **resources_for("uniaxial_compression_run"),
-    shell:
-        "{params.yade} -n -j{threads} -x {input.scene} --packing {input.packing}"
-        " --params {params.run:q} --out {output.record} > {log} 2>&1"
+# Uniaxial compression (study Section 4.2): runs and parameters in plan/uniaxial_compression.py.
+
+
+if not TABLES_ONLY:
+
+    rule uniaxial_compression_run:
+        # One parameter set of the study's Tables 2 and 4 compressed to failure (or the strain cap).
+        input:
+            packing=scene_packing("uniaxial_compression"),
+            scene="yade_scripts/uniaxial_compression.py",
+            shared=DEM_PACKAGE,
+        output:
+            record=f"{RESULTS}/runs/uniaxial_compression/{{set_id}}.h5",
+        params:
+            run=get_uniaxial_params,
+            yade=YADE,
+        log:
+            f"{RESULTS}/logs/uniaxial_compression/{{set_id}}.log",
+        benchmark:
+            f"{RESULTS}/benchmarks/uniaxial_compression/{{set_id}}.tsv"
+        threads: 1
+        resources:
+            **resources_for("uniaxial_compression_run"),
+        shell:
+            "{params.yade} -n -j{threads} -x {input.scene} --packing {input.packing}"
+            " --params {params.run:q} --out {output.record} > {log} 2>&1"
 
 
 rule uniaxial_compression_tables:
     # Macro E and nu, energy shares and the Section 4.2.4 claims, each beside the study's numbers.
     input:
-        records=uniaxial_records(),
-        sets=config["uniaxial_compression"]["parameter_sets"] if scene_enabled("uniaxial_compression") else [],
-        study=study_reference_files("table2_uniaxial_micro_macro_940.csv", "table4_uniaxial_micro_macro_2260.csv",
+        records=uniaxial_compression.records(config),
+        sets=config["uniaxial_compression"]["parameter_sets"] if enabled(config, "uniaxial_compression") else [],
+        study=reference_files(config, "table2_uniaxial_micro_macro_940.csv", "table4_uniaxial_micro_macro_2260.csv",
                                     "table6_uniaxial_potential_energy_shares.csv",
                                     "table7_uniaxial_kinetic_energy_shares.csv"),
         code=["analysis/uniaxial_tables.py", "analysis/uniaxial.py", "analysis/tables.py"],

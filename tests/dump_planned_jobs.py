@@ -7,7 +7,8 @@
 For each config and target below, Snakemake's own dry run (`--dry-run --forceall --printshellcmds`) lists every
 job: rule, wildcards, inputs, outputs, log, benchmark, threads, resources and the shell command with its params
 filled in (every rule of this workflow is a `shell:` rule, so the params are all in it). Run-dependent lines (job
-ids, dates, the reason) are dropped and the jobs sorted, so the dump changes only when what runs changes.
+ids, dates, the reason) are dropped, the jobs sorted (and the inputs of target rules, whose order is moot), and the
+folders written <VENV> and <ROOT>, so the dump changes only when what runs changes.
 One file per (config, target); a dry run that fails is dumped as its error.
 """
 import argparse
@@ -42,7 +43,8 @@ def normalised(returncode, text):
     lines = text.splitlines()
     if returncode != 0:
         start = next((k + 1 for k, line in enumerate(lines) if line.startswith(("Building DAG", "Config MD5"))), 0)
-        return "FAILED\n" + "\n".join(line for line in lines[start:] if not line.startswith("Building DAG")) + "\n"
+        failure = "\n".join(line for line in lines[start:] if not line.startswith("Building DAG"))
+        return _portable("FAILED\n" + re.sub(r"line \d+", "line N", failure) + "\n")
     blocks, block = [], None
     for line in lines:
         if re.match(r"^(local)?(rule|checkpoint) \w+:$", line):
@@ -53,7 +55,16 @@ def normalised(returncode, text):
                 block = None
             elif not DROPPED.match(line):
                 block.append(line)
-    return "\n\n".join(sorted("\n".join(b) for b in blocks)) + "\n"
+    for b in blocks:
+        if not any(line.startswith("    output: ") for line in b):  # a target rule: the order of its inputs is moot
+            b[:] = [("    input: " + ", ".join(sorted(line[len("    input: "):].split(", "))))
+                    if line.startswith("    input: ") else line for line in b]
+    return _portable("\n\n".join(sorted("\n".join(b) for b in blocks)) + "\n")
+
+
+def _portable(text):
+    """The venv's and the workflow's folders as <VENV> and <ROOT>: two clones give the same dump."""
+    return text.replace(os.path.dirname(os.path.dirname(sys.executable)) + "/", "<VENV>/").replace(ROOT, "<ROOT>")
 
 
 def main(argv=None):

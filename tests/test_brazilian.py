@@ -15,10 +15,9 @@ from conftest import ROOT, default_config
 
 sys.path.insert(0, ROOT)
 from analysis import brazilian  # noqa: E402
-from analysis.config_check import ConfigError, validate_config  # noqa: E402
+from plan.checks import ConfigError, validate_config  # noqa: E402
 from analysis.records import read_record  # noqa: E402
 
-SCHEMA = os.path.join(ROOT, "config", "schema.yaml")
 TARGETS = ["tables/brazilian_scaling.csv", "tables/brazilian_scaling.md", "tables/brazilian_claims.csv"]
 FIGURES = ["load_displacement", "broken_bonds", "energies", "gamma", "scaling", "broken_disc"]
 VERDICTS = {"reproduced", "partly reproduced", "not reproduced", "not testable here"}
@@ -64,22 +63,22 @@ def merged_config(**changes):
 
 
 def test_config_checks_name_the_key():
-    validate_config(merged_config(), SCHEMA, ROOT)
+    validate_config(merged_config())
     with pytest.raises(ConfigError, match=r"'brazilian.packings\[1\]': 'no_such_disc' is not one of the packings"):
-        validate_config(merged_config(packings=["brazilian_g200", "no_such_disc"]), SCHEMA, ROOT)
+        validate_config(merged_config(packings=["brazilian_g200", "no_such_disc"]))
     with pytest.raises(ConfigError, match=r"'brazilian.packings\[0\]': 'brazilian_g200' has shape 'box'"):
         config = merged_config()
         config["packings"]["brazilian_g200"] = {"shape": "box", "dims": [0.01, 0.01, 0.005],
                                                 "radius_range": [2.5e-4, 5e-4], "seed": 1}
-        validate_config(config, SCHEMA, ROOT)
+        validate_config(config)
     with pytest.raises(ConfigError, match=r"'brazilian.velocity_over_c': 0.5 is outside the allowed range \(0, 0.1\]"):
-        validate_config(merged_config(velocity_over_c=0.5), SCHEMA, ROOT)
+        validate_config(merged_config(velocity_over_c=0.5))
     with pytest.raises(ConfigError, match=r"'brazilian.stop_drop_fraction': 1.0 is outside the allowed range"):
-        validate_config(merged_config(stop_drop_fraction=1.0), SCHEMA, ROOT)
+        validate_config(merged_config(stop_drop_fraction=1.0))
     config = merged_config()
     del config["brazilian"]["displacement_cap"]
     with pytest.raises(ConfigError, match=r"'brazilian.displacement_cap' is missing"):
-        validate_config(config, SCHEMA, ROOT)
+        validate_config(config)
 
 
 @pytest.fixture(scope="module")

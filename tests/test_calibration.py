@@ -14,10 +14,9 @@ import pandas as pd
 import pytest
 import yaml
 
-from analysis.config_check import ConfigError, validate_config
+from plan.checks import ConfigError, validate_config
 from conftest import ROOT, snakemake
 
-SCHEMA = os.path.join(ROOT, "config", "schema.yaml")
 TRUE_YOUNG = 1.0e11  # d2260_t07: micro E 100,000 MPa (config/uniaxial_parameter_sets.csv)
 SMOKE = {"truth": {"set": "d2260_t07"}, "targets": {"macro_young_Pa": {"relative_uncertainty": 0.02}},
          "parameters": {"young_Pa": {"min": 5.0e10, "max": 2.0e11}}, "samples": 8, "max_iterations": 3}
@@ -32,7 +31,7 @@ def config():
 def error_of(config, calibration):
     config["calibration"] = {"bad": calibration}
     with pytest.raises(ConfigError) as info:
-        validate_config(config, SCHEMA, ROOT)
+        validate_config(config)
     return str(info.value)
 
 
@@ -41,9 +40,9 @@ def test_example_calibrations_are_valid(config):
         merged = copy.deepcopy(config)
         with open(os.path.join(ROOT, "config", name)) as f:
             merged["calibration"] = yaml.safe_load(f)["calibration"]
-        validate_config(merged, SCHEMA, ROOT)
+        validate_config(merged)
     config["calibration"] = {"smoke": SMOKE}
-    validate_config(config, SCHEMA, ROOT)
+    validate_config(config)
 
 
 def test_prior_outside_schema_range_is_refused(config):

@@ -14,10 +14,9 @@ from conftest import ROOT, default_config, run_yade_json
 
 sys.path.insert(0, ROOT)
 from analysis import calving  # noqa: E402
-from analysis.config_check import ConfigError, validate_config  # noqa: E402
+from plan.checks import ConfigError, validate_config  # noqa: E402
 from analysis.records import read_record  # noqa: E402
 
-SCHEMA = os.path.join(ROOT, "config", "schema.yaml")
 TARGETS = ["tables/calving_receivers.csv", "tables/calving_receivers.md", "tables/calving_impact.csv",
            "tables/calving_claims.csv"]
 VERDICTS = {"reproduced", "partly reproduced", "not reproduced", "not testable here"}
@@ -58,24 +57,24 @@ def merged_config(**changes):
 
 
 def test_config_checks_name_the_key():
-    validate_config(merged_config(), SCHEMA, ROOT)
+    validate_config(merged_config())
     with pytest.raises(ConfigError, match=r"'calving.dt_fraction': 1.5 gives dt = .* above the stability bound .*allowed range \(0, 1\]"):
-        validate_config(merged_config(dt_fraction=1.5), SCHEMA, ROOT)
+        validate_config(merged_config(dt_fraction=1.5))
     config = merged_config()
     config["calving"]["ice"]["poisson"] = 0.7
     with pytest.raises(ConfigError, match=r"'calving.ice.poisson': 0.7 is outside the allowed range \(-1, 0.5\]"):
-        validate_config(config, SCHEMA, ROOT)
+        validate_config(config)
     config = merged_config()
     config["calving"]["receivers"]["water"][0]["depth"] = -1.0
     with pytest.raises(ConfigError, match=r"'calving.receivers.water.0.depth': -1.0 is outside the allowed range"):
-        validate_config(config, SCHEMA, ROOT)
+        validate_config(config)
     config = merged_config()
     del config["calving"]["after_impact_s"]
     with pytest.raises(ConfigError, match=r"'calving.after_impact_s' is missing"):
-        validate_config(config, SCHEMA, ROOT)
+        validate_config(config)
     with pytest.raises(ConfigError, match=r"config key 'calving': Additional properties are not allowed "
                                           r"\('sample_every' was unexpected\)"):
-        validate_config(merged_config(sample_every=10), SCHEMA, ROOT)
+        validate_config(merged_config(sample_every=10))
 
 
 @pytest.fixture(scope="module")

@@ -6,10 +6,9 @@ import pytest
 import yaml
 from snakemake.utils import update_config
 
-from analysis.config_check import ConfigError, validate_config
+from plan.checks import ConfigError, validate_config
 from conftest import ROOT, snakemake
 
-SCHEMA = os.path.join(ROOT, "config", "schema.yaml")
 
 
 @pytest.fixture
@@ -20,17 +19,17 @@ def config():
 
 def error_of(config):
     with pytest.raises(ConfigError) as info:
-        validate_config(config, SCHEMA, ROOT)
+        validate_config(config)
     return str(info.value)
 
 
 def test_default_and_smoke_configs_are_valid(config):
-    validate_config(config, SCHEMA, ROOT)
+    validate_config(config)
     with open(os.path.join(ROOT, "config", "smoke.yaml")) as f:
         smoke = yaml.safe_load(f)
     merged = copy.deepcopy(config)
     update_config(merged, smoke)  # the recursive merge Snakemake applies to --configfile
-    validate_config(merged, SCHEMA, ROOT)
+    validate_config(merged)
 
 
 def test_poisson_outside_range_names_key_and_range(config, tmp_path):

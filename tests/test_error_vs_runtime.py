@@ -3,7 +3,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from analysis.config_check import ConfigError, validate_config
+from plan.checks import ConfigError, validate_config
 from analysis.error_vs_runtime import add_errors
 from analysis.records import read_record
 from conftest import ROOT, default_config, snakemake
@@ -55,10 +55,10 @@ def test_ladder_axis_without_the_default_value_is_refused():
     config = default_config()
     config["ladder"]["uniaxial_compression"]["dt_fractions"] = [0.25, 0.9]
     with pytest.raises(ConfigError, match=r"ladder.uniaxial_compression.dt_fractions.*must contain .* 0.5"):
-        validate_config(config, f"{ROOT}/config/schema.yaml", ROOT)
+        validate_config(config)
     config["ladder"]["uniaxial_compression"]["dt_fractions"] = [0.5, 1.5]
     with pytest.raises(ConfigError, match=r"ladder.uniaxial_compression.dt_fractions.1'.*1.5.*\(0, 1\]"):
-        validate_config(config, f"{ROOT}/config/schema.yaml", ROOT)
+        validate_config(config)
 
 
 def test_smoke_ladder_runs_every_rung_and_tabulates_error_and_cost(tmp_path):

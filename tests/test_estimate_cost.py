@@ -1,21 +1,28 @@
-"""The cluster cost estimate (analysis/estimate_cost.py) plans the paper scale on GenGeo packings.
+"""The cluster cost estimate (analysis/cost/estimate.py) plans the paper scale on GenGeo packings.
 
-A GenGeo packing that does not exist yet is read from its file name (packer prefix and GenGeo settings)
-and counted from the GenGeo packings measured so far; the plan comes from Snakemake's real dry run.
+A GenGeo packing that does not exist yet is read from its spec in the plan (plan.packings.specs) and counted
+from the GenGeo packings measured so far; the plan comes from Snakemake's real dry run.
 """
 import math
 
 import pytest
 
-from analysis import estimate_cost
+from analysis.cost import estimate as estimate_cost
+from plan import config as plan_config, packings
 
 
-def test_gengeo_packing_names_are_read():
-    name = ("results_x/packings/gengeo_cylinder_0.05x0.2_r0.0003-0.003_s1_f1000_i1000_t1e-06_b1e-05_u0.001.h5")
+def test_packings_not_made_are_read_from_the_plan():
+    config = plan_config.load("config/paper.yaml")
+    study_cylinder = {"shape": "cylinder", "dims": [0.05, 0.2], "radius_range": [3e-4, 3e-3], "seed": 1}
+    config["packings"].update(gengeo_cylinder=study_cylinder, grown_cylinder=dict(study_cylinder, packer="grown"))
+    specs = packings.specs(config)
+    name = "results_x/packings/" + packings.packing_id(config, study_cylinder) + ".h5"
+    assert name.endswith("gengeo_cylinder_0.05x0.2_r0.0003-0.003_s1_f1000_i1000_t1e-06_b1e-05_u0.001.h5")
     gengeo = estimate_cost.GenGeoModel()
-    n, rmin, rmax, height, exists = estimate_cost.packing_of(name, gengeo)
+    n, rmin, rmax, height, exists = estimate_cost.packing_of(name, gengeo, specs)
     assert (rmin, rmax, height, exists) == (3e-4, 3e-3, 0.2, False)
-    grown_n = estimate_cost.packing_of("results_x/packings/cylinder_0.05x0.2_r0.0003-0.003_s1.h5", gengeo)[0]
+    grown = "results_x/packings/" + packings.packing_id(config, config["packings"]["grown_cylinder"]) + ".h5"
+    grown_n = estimate_cost.packing_of(grown, gengeo, specs)[0]
     assert grown_n == estimate_cost.packing_count("cylinder", [0.05, 0.2], 3e-4, 3e-3)
     if gengeo.points:  # GenGeo fills the voids with small spheres: more than the grown packer's count
         assert n > grown_n

@@ -11,12 +11,11 @@ import h5py
 import numpy as np
 import pytest
 
-from analysis.config_check import ConfigError, validate_config
+from plan.checks import ConfigError, validate_config
 from analysis.packings_table import packings_table
 from conftest import ROOT, default_config
 
 SCRIPT = os.path.join(ROOT, "packing", "gengeo_packing.py")
-SCHEMA = os.path.join(ROOT, "config", "schema.yaml")
 GENGEO_PYTHON = default_config()["gengeo"]["python"]
 # A 3 x 3 x 1 mm box of 0.15-0.3 mm spheres and a disc of radius 1.5 mm, 1 mm thick: about 100 particles each.
 BOX = ["--shape", "box", "--dims", "0.003", "0.003", "0.001", "--radius-range", "1.5e-4", "3e-4"]
@@ -113,12 +112,12 @@ def test_packings_table_from_two_packings(packings, tmp_path):
 
 
 # ------------------------------------------------------------------------------------------------
-# Config refusals before any job (analysis/config_check.py): each names the key and the allowed range.
+# Config refusals before any job (plan/checks.py): each names the key and the allowed range.
 
 
 def error_of(config):
     with pytest.raises(ConfigError) as info:
-        validate_config(config, SCHEMA, ROOT)
+        validate_config(config)
     return str(info.value)
 
 

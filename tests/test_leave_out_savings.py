@@ -1,4 +1,4 @@
-"""Leave-out savings (analysis/leave_out_savings.py): the steps-to-loading-end estimate and, on the real
+"""Leave-out savings (analysis/cost/leave_out_savings.py): the steps-to-loading-end estimate and, on the real
 YADE, that the switches it uses (compression gravity, stretching rotations) act on a tiny scene."""
 import glob
 import json
@@ -7,7 +7,7 @@ import os
 
 import pytest
 
-from analysis import leave_out_savings as los
+from analysis.cost import leave_out_savings as los
 from analysis.records import read_record
 from conftest import ROOT, default_config, run_yade
 

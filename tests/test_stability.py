@@ -8,12 +8,11 @@ import os
 import pytest
 import yaml
 
-from analysis.config_check import ConfigError, eq21_bound, pwave_bound, validate_config
+from plan.checks import ConfigError, eq21_bound, pwave_bound, validate_config
 from analysis.energy_balance import TERMS, balance, record_balance
 from analysis.records import read_record
 from conftest import ROOT, run_yade, run_yade_json, snakemake
 
-SCHEMA = os.path.join(ROOT, "config", "schema.yaml")
 SCENE = os.path.join(ROOT, "yade_scripts", "uniaxial_compression.py")
 PLANNED = 3000
 
@@ -50,7 +49,7 @@ def test_config_refuses_dt_above_bound_with_dt_bound_and_key(config, tmp_path):
     # the stability sweep without its override
     config["stability"]["allow_dt_above_bound"] = False
     with pytest.raises(ConfigError) as info:
-        validate_config(config, SCHEMA, ROOT)
+        validate_config(config)
     message = str(info.value)
     rmin, rmax = config["packings"][config["stability"]["packing"]]["radius_range"]
     base = config["stability"]["base"]
@@ -63,14 +62,14 @@ def test_config_refuses_dt_above_bound_with_dt_bound_and_key(config, tmp_path):
     # a scene's dt_fraction above 1: the bound of its stiffest set (E = 1e12 Pa) is quoted; the override admits it
     scene["uniaxial_compression"]["dt_fraction"] = 1.2
     with pytest.raises(ConfigError) as info:
-        validate_config(scene, SCHEMA, ROOT)
+        validate_config(scene)
     rmin, rmax = config["packings"]["uniaxial_cylinder"]["radius_range"]
     bound = min(eq21_bound(2260.0, 1e12, rmin, rmax), pwave_bound(2260.0, 1e12, rmin))
     assert f"'uniaxial_compression.dt_fraction': 1.2 gives dt = {1.2 * bound:.4g} s" in str(info.value)
     assert "'uniaxial_compression.allow_dt_above_bound: true'" in str(info.value)
     scene["uniaxial_compression"]["allow_dt_above_bound"] = True
     scene["ladder"]["scenes"] = []  # the ladder requires the default dt_fraction among its rungs
-    validate_config(scene, SCHEMA, ROOT)
+    validate_config(scene)
     # Snakemake stops at the config check: no job starts, nothing is written
     bad = tmp_path / "bad.yaml"
     results = tmp_path / "results"

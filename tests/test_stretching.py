@@ -17,11 +17,10 @@ from conftest import ROOT, run_yade_json, snakemake
 
 sys.path.insert(0, ROOT)
 from analysis import stretching  # noqa: E402
-from analysis.config_check import ConfigError, validate_config  # noqa: E402
+from plan.checks import ConfigError, validate_config  # noqa: E402
 from analysis.records import read_record  # noqa: E402
 
 SCRIPT = os.path.join(ROOT, "tests", "yade", "two_sphere_nrot.py")
-SCHEMA = os.path.join(ROOT, "config", "schema.yaml")
 VERDICTS = {"reproduced", "partly reproduced", "not reproduced", "not testable here"}
 FIGURES = ["k_to_young", "stress_strain", "kinetic_energy", "potential_energy", "bonds", "broken_bonds",
            "max_energies", "snapshots"]
@@ -162,22 +161,24 @@ def base_config():
 
 
 def test_run_params_are_si():
+    from plan import stretching as plan
+
     config = base_config()
-    p = stretching.run_params(config, "C", 5e-3)
+    p = plan.run_params(config, "C_v5")
     assert p["normalK"] == 5000 and p["normalK_Pa"] == pytest.approx(5e9)
     assert p["shearK_Pa"] == pytest.approx(1e8)
     assert p["velocity"] == 5e-3 and p["calibration"] is False and p["rotations"] is False
-    assert stretching.run_params(config, "C", config["stretching"]["calibration_velocity"])["calibration"] is True
+    assert plan.run_params(config, "C_v1")["calibration"] is True  # calibration_velocity 1 mm/s
 
 
 @pytest.mark.parametrize("key,value", [("break_distance", -0.5), ("dt_fraction", 1.5), ("velocities", []),
                                        ("viscosity", -1.0), ("max_strain_per_step", 0.5)])
 def test_config_checks_name_the_key(key, value):
     config = base_config()
-    validate_config(copy.deepcopy(config), SCHEMA, ROOT)
+    validate_config(copy.deepcopy(config))
     config["stretching"][key] = value
     with pytest.raises(ConfigError) as err:
-        validate_config(config, SCHEMA, ROOT)
+        validate_config(config)
     assert f"stretching.{key}" in str(err.value)
 
 
@@ -185,7 +186,7 @@ def test_config_rejects_unknown_stretching_key():
     config = base_config()
     config["stretching"]["breakDistance"] = 0.5
     with pytest.raises(ConfigError) as err:
-        validate_config(config, SCHEMA, ROOT)
+        validate_config(config)
     assert "stretching" in str(err.value)
 
 

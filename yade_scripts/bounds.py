@@ -1,6 +1,6 @@
 """Stability bounds and the NRot bond spring: plain Python, no YADE.
 
-One definition for the YADE scripts (through the dem package), the config pre-flight (analysis/config_check.py)
+One definition for the YADE scripts (through the dem package), the config pre-flight (plan/checks.py)
 and the audit of the study's own time steps (analysis/study_settings_audit.py).
 """
 import math

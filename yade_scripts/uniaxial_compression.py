@@ -64,7 +64,7 @@ bottom = O.bodies.append(utils.wall((0, 0, z_low), axis=2, sense=1, material=wal
 top = O.bodies.append(utils.wall((0, 0, z_high), axis=2, sense=-1, material=walls))
 O.engines = cohesive_engines(p["bond_detection_factor"], p["damping"],
                                  extra_bound=[Bo1_Wall_Aabb()], extra_geom=[Ig2_Wall_Sphere_ScGeom()])
-if p.get("gravity", 0.0):  # left out (a laboratory test); only analysis/leave_out_savings.py switches it on
+if p.get("gravity", 0.0):  # left out (a laboratory test); only analysis/cost/leave_out_savings.py switches it on
     O.engines[-1].gravity = (0, 0, -float(p["gravity"]))
 O.trackEnergy = True
 esys = esys_params(p)  # ESyS's beta1, beta2, truncated (criterion esys)
@@ -125,7 +125,7 @@ def sample():
         "stress_axial": 0.5 * (O.forces.f(top)[2] - O.forces.f(bottom)[2]) / area,
         "W_external": work.update(),
         "E_walls": wall_contact_energy((bottom, top)),
-        "E_gravity": gravity_energy(),  # 0 unless param gravity (analysis/leave_out_savings.py)
+        "E_gravity": gravity_energy(),  # 0 unless param gravity (analysis/cost/leave_out_savings.py)
         "E_damping": O.energy["nonviscDamp"] if "nonviscDamp" in O.energy.keys() else 0.0,
         "E_friction": O.energy["shearDissip"] if "shearDissip" in O.energy.keys() else 0.0,
     }

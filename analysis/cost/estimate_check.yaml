@@ -1,8 +1,8 @@
-# Check of analysis/estimate_cost.py against a real run (docs/cluster.md): the largest compression that
+# Check of analysis/cost/estimate.py against a real run (docs/cluster.md): the largest compression that
 # runs here in a few minutes, merged over config/config.yaml. Predict, run, compare:
-#   python -m analysis.estimate_cost --config analysis/estimate_check.yaml --per-job
+#   python -m analysis.cost.estimate --config analysis/cost/estimate_check.yaml --per-job
 #   snakemake --cores 2 /tmp/estimate_check/runs/uniaxial_compression/d2260_t07.h5 \
-#       /tmp/estimate_check/runs/uniaxial_compression/d2260_t03.h5 --configfile analysis/estimate_check.yaml
+#       /tmp/estimate_check/runs/uniaxial_compression/d2260_t03.h5 --configfile analysis/cost/estimate_check.yaml
 #   (CPU seconds per job: cpu_time in /tmp/estimate_check/benchmarks/)
 results_dir: /tmp/estimate_check
 packings:

@@ -1,31 +1,21 @@
-"""Config validation run when the workflow starts, before any simulation.
-
-Every error names the config key and the allowed range, e.g.
+"""Every check of the config, run when the workflow starts, before any simulation: the JSON schema (config/schema.yaml)
+for shapes and ranges, then the cross-key rules here. Every error names the config key and the allowed range, e.g.
     config key 'uniaxial_compression.dt_fraction': -0.5 is outside the allowed range (0, 1]
+
+The rules of the optional studies whose defaults name runs of the study's data (ladder, radius ratio, engine
+comparison) are checked only when one of their jobs is requested (`require`), so that a study on one's own
+parameter sets does not fail on them.
 """
 import math
-import os
 
 import jsonschema
-import pandas as pd
 import yaml
 
+from plan import calving, stability, stretching, uniaxial_compression
+from plan.config import SCHEMA, ConfigError
+from plan.packings import resolved
+from plan.scenes import SCENES
 from yade_scripts.bounds import eq21_bound, pwave_bound  # the formulas the YADE scripts use
-
-
-class ConfigError(ValueError):
-    """A config value outside its allowed range (raised before any simulation starts)."""
-
-
-# Physical ranges of the per-row parameters of a compression parameter-set table.
-PARAMETER_SET_RANGES = {
-    "density_kg_m3": (0.0, None, "(0, inf)"),
-    "micro_young": (0.0, None, "(0, inf)"),
-    "micro_poisson": (-1.0, 0.5, "(-1, 0.5]"),
-    "micro_cohesion": (0.0, None, "(0, inf)"),
-    "tan_angle": (None, None, "[0, inf)"),
-}
-PARAMETER_SET_COLUMNS = ["set_id", "density_kg_m3", "micro_young", "micro_poisson", "micro_cohesion", "tan_angle"]
 
 
 def _key(path):
@@ -61,18 +51,18 @@ def _message(error):
     return f"config key '{key}': {error.message}"
 
 
-def validate_config(config, schema_path, basedir=".", ladder=True):
+def validate_config(config, ladder=True):
     """Raise ConfigError listing every problem; checks the schema, then cross-key rules.
 
     ladder=False leaves out the ladder's cross-key rules (its base runs name runs of the user's data):
-    the workflow checks those only when a ladder job is requested (rules/common.smk, ladder_checked)."""
-    with open(schema_path) as f:
+    the workflow checks those only when a ladder job is requested (`require`)."""
+    with open(SCHEMA) as f:
         schema = yaml.safe_load(f)
     validator = jsonschema.Draft7Validator(schema)
     errors = sorted(validator.iter_errors(config), key=lambda e: list(map(str, e.absolute_path)))
     # dt_fraction above 1 is judged by time_step_problems (message with dt and the bound; the override)
     errors = [e for e in errors if not _dt_above_one(e)]
-    problems = [_message(e) for e in errors] + time_step_problems(config, basedir)
+    problems = [_message(e) for e in errors] + time_step_problems(config)
     for name, spec in (config.get("packings") or {}).items():
         rr = spec.get("radius_range")
         if isinstance(rr, list) and len(rr) == 2 and all(isinstance(r, (int, float)) for r in rr) and rr[0] > rr[1]:
@@ -103,15 +93,17 @@ def validate_config(config, schema_path, basedir=".", ladder=True):
                             "allowed is 'cylinder' (a disc: [radius, thickness])")
     if not problems and "uniaxial_compression" in config.get("scenes", []):
         try:
-            load_parameter_sets(config["uniaxial_compression"], basedir)
+            uniaxial_compression.parameter_sets(config)
         except ConfigError as e:
             problems.append(str(e))
+    if not problems and "calving" in config.get("scenes", []):
+        problems += calving_problems(config)
     if not problems and ladder:
-        problems += ladder_problems(config, basedir)
+        problems += ladder_problems(config)
     if not problems:
-        problems += stability_problems(config, basedir)
+        problems += stability_problems(config)
     if not problems:
-        problems += calibration_problems(config, basedir)
+        problems += calibration_problems(config)
     if problems:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(problems))
 
@@ -160,47 +152,24 @@ def dt_refusal(key, fraction, bound, allow_key):
             f"or set '{allow_key}: true' (stability studies only)")
 
 
-def scene_materials(config, scene, basedir="."):
+def scene_materials(config, scene):
     """(label, density, young, rmin, rmax) of every particle material a scene's runs use."""
-    section = config[scene]
-    packings = config.get("packings") or {}
-    if scene == "uniaxial_compression":
-        rmin, rmax = packings[section["packing"]]["radius_range"]
-        sets = load_parameter_sets(section, basedir)
-        return [(f"set {row.set_id}", float(row.density_kg_m3), float(row.micro_young) * section["units"]["young_to_Pa"],
-                 rmin, rmax) for row in sets.itertuples()]
-    if scene == "brazilian":
-        young = section["young"] * section["units"]["young_to_Pa"]
-        return [(f"disc {name}", section["density"], young, *packings[name]["radius_range"])
-                for name in section["packings"]]
-    if scene == "stretching":
-        models = section["models"]
-        chosen = list(models) if section["run_models"] == "all" else section["run_models"]
-        rmin, rmax = packings[section["packing"]]["radius_range"]
-        return [(f"model {m} (normalK as E)", section["density_kg_m3"], models[m] * section["units"]["modulus_to_Pa"],
-                 rmin, rmax) for m in chosen if m in models]
-    if scene == "calving":
-        return [("ice", section["ice"]["density"], section["ice"]["young_Pa"],
-                 *packings[section["ice_packing"]]["radius_range"]),
-                ("water", section["water"]["density"], section["water"]["young_Pa"],
-                 *packings[section["water_packing"]]["radius_range"])]
-    return []
+    return SCENES[scene].materials(config)
 
 
-DT_SCENES = ("uniaxial_compression", "brazilian", "stretching", "calving")
 
 
 def _dt_above_one(error):
     """A schema error that only says a scene's dt_fraction is above 1 (time_step_problems judges those)."""
     path = list(error.absolute_path)
-    return (error.validator == "maximum" and len(path) == 2 and path[0] in DT_SCENES and path[1] == "dt_fraction"
+    return (error.validator == "maximum" and len(path) == 2 and path[0] in SCENES and path[1] == "dt_fraction"
             and isinstance(error.instance, (int, float)) and error.instance > 1)
 
 
-def time_step_problems(config, basedir="."):
+def time_step_problems(config):
     """Every scene's dt_fraction against the bound: above 1 only with the scene's allow_dt_above_bound."""
     problems = []
-    for scene in DT_SCENES:
+    for scene in SCENES:
         section = config.get(scene)
         if not isinstance(section, dict):
             continue
@@ -209,7 +178,7 @@ def time_step_problems(config, basedir="."):
             continue
         key, allow = f"{scene}.dt_fraction", f"{scene}.allow_dt_above_bound"
         try:
-            bound = time_step_bound(scene_materials(config, scene, basedir))
+            bound = time_step_bound(scene_materials(config, scene))
         except Exception:  # another key is broken (reported on its own): no bound to quote
             bound = None
         if bound is None:
@@ -224,41 +193,34 @@ def time_step_problems(config, basedir="."):
 # Stability sweep (rules/stability.smk, docs/stability.md): compression runs at dt_factors x the bound.
 
 
-def stability_case_params(stability, case):
-    """The material and loading parameters of one sweep case: base updated with the case's overrides."""
-    params = dict(stability["base"])
-    params.update(stability["cases"][case] or {})
-    return params
-
-
-def stability_problems(config, basedir="."):
+def stability_problems(config):
     """Cross-key rules of the stability sweep: its packing exists; dt factors above 1 need the override."""
-    stability = config.get("stability")
-    if not stability:
+    sweep = config.get("stability")
+    if not sweep:
         return []
     problems = []
     packings = config.get("packings") or {}
-    if stability["packing"] not in packings:
-        return [f"config key 'stability.packing': {stability['packing']!r} is not one of the packings {sorted(packings)}"]
-    rmin, rmax = packings[stability["packing"]]["radius_range"]
-    if stability["run_cases"] != "all":
-        unknown = [c for c in stability["run_cases"] if c not in stability["cases"]]
+    if sweep["packing"] not in packings:
+        return [f"config key 'stability.packing': {sweep['packing']!r} is not one of the packings {sorted(packings)}"]
+    rmin, rmax = packings[sweep["packing"]]["radius_range"]
+    if sweep["run_cases"] != "all":
+        unknown = [c for c in sweep["run_cases"] if c not in sweep["cases"]]
         if unknown:
             problems.append(f"config key 'stability.run_cases': {unknown} are not cases of stability.cases "
-                            f"{sorted(stability['cases'])}")
+                            f"{sorted(sweep['cases'])}")
     materials = []
-    for case in stability["cases"]:  # parameter ranges: config/schema.yaml (definitions.stability_params)
-        p = stability_case_params(stability, case)
+    for case in sweep["cases"]:  # parameter ranges: config/schema.yaml (definitions.stability_params)
+        p = stability.case_params(sweep, case)
         materials.append((f"case {case}", p["density"], p["young_Pa"], rmin, rmax))
     bound = time_step_bound(materials)
-    if not stability["allow_dt_above_bound"]:
-        for k, factor in enumerate(stability["dt_factors"]):
+    if not sweep["allow_dt_above_bound"]:
+        for k, factor in enumerate(sweep["dt_factors"]):
             if factor > 1.0:
                 problems.append(dt_refusal(f"stability.dt_factors[{k}]", factor, bound, "stability.allow_dt_above_bound"))
     return problems
 
 
-def calibration_problems(config, basedir="."):
+def calibration_problems(config):
     """Cross-key rules of every calibration (config `calibration.<name>`; rules/calibration.smk, docs/calibration.md).
 
     Checked at start, before any run: every target is produced by a scene and has a value (or comes from the
@@ -309,7 +271,7 @@ def calibration_problems(config, basedir="."):
                 problems.append(f"config key '{key}.fixed': values of {missing} are missing (every micro "
                                 "parameter not calibrated, and density, must be fixed)")
         elif "uniaxial_compression" in config:
-            sets = load_parameter_sets(dict(config["uniaxial_compression"], sets="all"), basedir).index
+            sets = uniaxial_compression.parameter_sets(config, selected=False).index
             if truth not in sets:
                 problems.append(f"config key '{key}.truth.set': {truth!r} is not a set_id of "
                                 f"uniaxial_compression.parameter_sets ({len(sets)} sets, e.g. {list(sets)[:3]})")
@@ -328,11 +290,8 @@ def calibration_problems(config, basedir="."):
     return problems
 
 
-def radius_ratio_problems(config, basedir="."):
-    """Cross-key rules of the radius-ratio runs: packings that exist and are cylinders, sets that exist.
-
-    Checked only when a radius-ratio job is requested (rules/common.smk, radius_ratio_run_params): a study
-    on one's own parameter sets must not fail on this section's defaults."""
+def radius_ratio_problems(config):
+    """Cross-key rules of the radius-ratio runs: packings that exist and are cylinders, sets that exist."""
     spec = config.get("radius_ratio") or {}
     problems = []
     packings = config.get("packings") or {}
@@ -342,7 +301,7 @@ def radius_ratio_problems(config, basedir="."):
         elif packings[name]["shape"] != "cylinder":
             problems.append(f"config key 'radius_ratio.packings[{k}]': {name!r} is a {packings[name]['shape']}, "
                             "not a cylinder")
-    sets = load_parameter_sets(dict(config["uniaxial_compression"], sets="all"), basedir).index
+    sets = uniaxial_compression.parameter_sets(config, selected=False).index
     unknown = [s for s in spec.get("sets", []) if s not in sets]
     if unknown:
         problems.append(f"config key 'radius_ratio.sets': {unknown} are not set_id values of "
@@ -350,21 +309,7 @@ def radius_ratio_problems(config, basedir="."):
     return problems
 
 
-def ladder_runs(config, scene, basedir="."):
-    """The base runs a ladder scene may name: what the scene's own section defines."""
-    section = config[scene]
-    if scene == "uniaxial_compression":
-        return list(load_parameter_sets(section, basedir).index)
-    if scene == "brazilian":
-        return list(section["packings"])
-    if scene == "stretching":
-        models = section["models"] if section["run_models"] == "all" else section["run_models"]
-        velocities = [section["calibration_velocity"]] + list(section["velocities"])
-        return [f"{m}_v{1e3 * v:g}" for m in models for v in velocities]
-    return [f"h{h:g}_L{L:g}" for h in section["heights_m"] for L in section["overhangs_m"]]
-
-
-def ladder_problems(config, basedir="."):
+def ladder_problems(config):
     """Cross-key rules of the ladder: each scene is run by the study, its base run exists, and every axis
     contains the default config's value (radius scale 1, the scene's dt_fraction, rate factor 1)."""
     ladder = config.get("ladder") or {}
@@ -378,7 +323,7 @@ def ladder_problems(config, basedir="."):
         if scene not in config.get("scenes", []):
             problems.append(f"config key 'ladder.scenes': {scene!r} is not in scenes {config.get('scenes')}")
             continue
-        runs = ladder_runs(config, scene, basedir)
+        runs = SCENES[scene].runs(config, every=True)
         if spec["run"] not in runs:
             problems.append(f"config key '{key}.run': {spec['run']!r} is not one of the scene's runs; "
                             f"set it to one of {runs}")
@@ -390,31 +335,76 @@ def ladder_problems(config, basedir="."):
     return problems
 
 
-def load_parameter_sets(scene, basedir="."):
-    """The scene's parameter-set table (CSV named in the config), checked row by row, indexed by set_id."""
-    path = scene["parameter_sets"]
-    path = path if os.path.isabs(path) else os.path.join(basedir, path)
-    key = "uniaxial_compression.parameter_sets"
-    if not os.path.exists(path):
-        raise ConfigError(f"config key '{key}': file {path} does not exist")
-    table = pd.read_csv(path)
-    missing = [c for c in PARAMETER_SET_COLUMNS if c not in table.columns]
-    if missing:
-        raise ConfigError(f"config key '{key}': {path} lacks the columns {missing}")
-    if table.set_id.duplicated().any():
-        raise ConfigError(f"config key '{key}': duplicate set_id {sorted(table.set_id[table.set_id.duplicated()])}")
-    for column, (lo, hi, allowed) in PARAMETER_SET_RANGES.items():
-        for set_id, value in zip(table.set_id, table[column]):
-            low_ok = lo is None and value >= 0 or lo is not None and value > lo
-            high_ok = hi is None or value <= hi
-            if not (low_ok and high_ok):
-                raise ConfigError(f"config key '{key}' ({path}, set {set_id}, column {column}): "
-                                  f"{value} is outside the allowed range {allowed}")
-    table = table.set_index("set_id", drop=False)
-    sets = scene["sets"]
-    if sets != "all":
-        unknown = [s for s in sets if s not in table.index]
-        if unknown:
-            raise ConfigError(f"config key 'uniaxial_compression.sets': {unknown} are not set_id values of {path}")
-        table = table.loc[sets]
-    return table
+def calving_problems(config):
+    """The calving scene's slabs: both packings are slabs and the ice is long enough for the longest overhang."""
+    section = config[calving.NAME]
+    packings = config.get("packings") or {}
+    names = {"ice_packing": section["ice_packing"], "water_packing": section["water_packing"]}
+    for key, name in names.items():
+        if name not in packings:
+            return [f"config key 'calving.{key}': {name!r} is not one of the packings {sorted(packings)}"]
+    if any(packings[name]["shape"] != "slab" for name in names.values()):
+        return ["config keys 'calving.ice_packing' and 'calving.water_packing' must name slab packings"]
+    ice = packings[names["ice_packing"]]
+    geometry = section["geometry"]
+    need = geometry["right_wall_x"] - geometry["ledge_edge_x"] + max(section["overhangs_m"])
+    if ice["dims"][0] < need:
+        return [f"config key 'packings.{names['ice_packing']}.dims': the ice slab is {ice['dims'][0]} m long; "
+                f"main body + longest overhang need {need} m"]
+    return []
+
+
+def engine_problems(config):
+    """Cross-key rules of the engine comparison: GenGeo packings (ESyS reads their .geo) and runs the YADE side has."""
+    from plan import brazilian, engine_comparison
+
+    engine = engine_comparison.section(config)
+    problems = []
+    packings = config.get("packings") or {}
+    scenes = config.get("scenes", [])
+    known = uniaxial_compression.runs(config)
+    for k, (name, set_id) in enumerate(engine.get("compression", [])):
+        spec = resolved(config, packings[name]) if name in packings else None
+        where = f"config key 'engine_comparison.compression[{k}]'"
+        if spec is None:
+            problems.append(f"{where}: {name!r} is not one of the packings")
+        elif spec["shape"] != "cylinder" or spec["packer"] != "gengeo":
+            problems.append(f"{where}: {name!r} must be a GenGeo cylinder (ESyS reads its .geo)")
+        if set_id not in known:
+            problems.append(f"{where}: {set_id!r} is not a set of uniaxial_compression.sets (the YADE records "
+                            "come from its rules)")
+    for k, name in enumerate(engine.get("brazilian", [])):
+        if name not in brazilian.runs(config):
+            problems.append(f"config key 'engine_comparison.brazilian[{k}]': {name!r} is not one of brazilian.packings "
+                            "(the YADE record comes from rule brazilian_run)")
+        elif resolved(config, packings[name])["packer"] != "gengeo":
+            problems.append(f"config key 'engine_comparison.brazilian[{k}]': {name!r} must be a GenGeo packing")
+    stretch = engine.get("stretching") or {}
+    if stretch.get("models"):
+        models = stretching.models(config) if "stretching" in scenes else {}
+        for m in stretch["models"]:
+            if m not in models:
+                problems.append(f"config key 'engine_comparison.stretching.models': {m!r} is not a model that "
+                                "stretching.run_models runs")
+        for v in stretch.get("velocities", []):
+            if "stretching" in scenes and v not in stretching.velocities(config):
+                problems.append(f"config key 'engine_comparison.stretching.velocities': {v} is not one of "
+                                "stretching's calibration_velocity and velocities")
+        if "stretching" in scenes and config["stretching"]["calibration_velocity"] not in stretch.get("velocities", []):
+            problems.append("config key 'engine_comparison.stretching.velocities' must hold stretching.calibration_velocity "
+                            "(the pull that gives macro E)")
+    return problems
+
+
+# The optional studies' rules, checked when one of their jobs is requested: target -> (what it is called, the check).
+DEFERRED = {"ladder": ("the ladder (`snakemake ladder`)", ladder_problems),
+            "radius_ratio": ("`snakemake radius_ratio`", radius_ratio_problems),
+            "engine_comparison": ("`snakemake engine_comparison`", engine_problems)}
+
+
+def require(study, config):
+    """Raise ConfigError if the config does not fit the optional study's runs."""
+    what, check = DEFERRED[study]
+    problems = check(config)
+    if problems:
+        raise ConfigError(f"invalid configuration for {what}:\n  " + "\n  ".join(problems))

@@ -1,9 +1,9 @@
 """Before submitting: the planned jobs per rule and their cost in core-hours and memory.
 
-    python -m analysis.estimate_cost --config config/paper.yaml      # or: make estimate CONFIG=config/paper.yaml
-    python -m analysis.estimate_cost --config config/paper.yaml --per-job
-    python -m analysis.estimate_cost --measure                       # re-measure analysis/throughput.csv (YADE)
-    python -m analysis.estimate_cost --calibrate-stop 'results/runs/uniaxial_compression/*.h5'
+    python -m analysis.cost.estimate --config config/paper.yaml      # or: make estimate CONFIG=config/paper.yaml
+    python -m analysis.cost.estimate --config config/paper.yaml --per-job
+    python -m analysis.cost.estimate --measure                       # re-measure analysis/cost/throughput.csv (YADE)
+    python -m analysis.cost.estimate --calibrate-stop 'results/runs/uniaxial_compression/*.h5'
 
 The planned jobs come from Snakemake's own dry run (`snakemake --dry-run --printshellcmds`) of the
 config, so every rule, wildcard, resource request and YADE command line is the workflow's own.
@@ -11,14 +11,14 @@ config, so every rule, wildcard, resource request and YADE command line is the w
 Cost model of a compression run (one YADE thread: core-seconds = CPU seconds):
     cpu = setup(N) + steps * N / throughput(N)
 - throughput(N): particle-steps per CPU second at the run's size N, interpolated (log-log) in
-  analysis/throughput.csv, which `--measure` fills by running the real compression script for two
+  analysis/cost/throughput.csv, which `--measure` fills by running the real compression script for two
   step counts on each benchmark packing (the difference removes the set-up); setup(N) is fitted
   (linear in N) from the same runs. CPU time, not wall time, so that other jobs on the machine do not
   inflate the figures.
 - steps = strain_stop * H / (2 v dt): v = (v/c) sqrt(E/rho) with v/c as the scene computes it,
   dt = dt_fraction * min(Eq. 21, P-wave, network bound); the network bound / P-wave ratio is
   interpolated in the radius ratio rmax/rmin from the grown packings of throughput.csv.
-- strain_stop: the failure strain a (C/E)^b fitted to finished records (analysis/stop_strain.csv,
+- strain_stop: the failure strain a (C/E)^b fitted to finished records (analysis/cost/stop_strain.csv,
   `--calibrate-stop`), at most strain_cap; the upper bound takes every run to strain_cap (or max_steps).
 - N: the packing file if it exists, else an estimate: a grown packing's own target count (uniform radii by
   number filling a solid fraction of 0.6: packing/make_packing.py, target_count); a GenGeo packing's count
@@ -44,11 +44,13 @@ import time
 
 import numpy as np
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-THROUGHPUT = os.path.join(ROOT, "analysis", "throughput.csv")
-STOP_STRAIN = os.path.join(ROOT, "analysis", "stop_strain.csv")
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, ROOT)
+from plan import config as plan_config, packings, uniaxial_compression  # noqa: E402
+THROUGHPUT = os.path.join(ROOT, "analysis", "cost", "throughput.csv")
+STOP_STRAIN = os.path.join(ROOT, "analysis", "cost", "stop_strain.csv")
 SNAKEMAKE = os.path.join(os.path.dirname(sys.executable), "snakemake")
-MEASURE_COMMAND = "python -m analysis.estimate_cost --measure"
+MEASURE_COMMAND = "python -m analysis.cost.estimate --measure"
 SAFETY = 1.5  # suggested Slurm runtime = SAFETY x expected wall time (one core per job)
 SOLID_FRACTION = 0.6  # packing/make_packing.py TARGET_SOLID_FRACTION
 
@@ -215,9 +217,6 @@ def packing_count(shape, dims, rmin, rmax):
     return max(1, int(round(SOLID_FRACTION * volume / (4.0 / 3.0 * math.pi * mean_cube))))
 
 
-# A packing's file name (rules/common.smk, packing_id): grown packings have no packer prefix nor GenGeo settings.
-PACKING_NAME = re.compile(r"(gengeo_)?(cylinder|box|slab)_([\d.e+-]+(?:x[\d.e+-]+)+)_r([\d.e+-]+)-([\d.e+-]+)_s\d+"
-                          r"(?:_f(\d+)_i\d+_t[\d.e+-]+_b[\d.e+-]+_u[\d.e+-]+)?\.h5$")
 PACKINGS_TABLE = os.path.join(ROOT, "results", "tables", "packings.csv")
 
 
@@ -286,20 +285,20 @@ class GenGeoModel:
         return math.exp(intercept + slope * math.log(n))
 
 
-def packing_of(path, gengeo):
-    """(particles, rmin, rmax, height, exists) of a packing file, or from its name if not made yet."""
+def packing_of(path, gengeo, specs):
+    """(particles, rmin, rmax, height, exists) of a packing file, or, if not made yet, from its spec in the plan
+    (`specs`: plan.packings.specs of the config, by packing id)."""
     if os.path.exists(path):
         import h5py
         with h5py.File(path, "r") as f:
             radii = f["radii"][()]
             z = f["centres"][:, 2]
             return len(radii), float(radii.min()), float(radii.max()), float((z + radii).max() - (z - radii).min()), True
-    m = PACKING_NAME.search(path)
-    if not m:
-        raise SystemExit(f"cannot read the packing spec from {path}")
-    shape, dims = m.group(2), [float(d) for d in m.group(3).split("x")]
-    rmin, rmax = float(m.group(4)), float(m.group(5))
-    count = gengeo.count if m.group(1) else packing_count
+    spec = specs.get(os.path.basename(path)[:-len(".h5")])
+    if spec is None:
+        raise SystemExit(f"{path} is no packing of the config")
+    shape, dims, (rmin, rmax) = spec["shape"], spec["dims"], spec["radius_range"]
+    count = gengeo.count if spec["packer"] == "gengeo" else packing_count
     return count(shape, dims, rmin, rmax), rmin, rmax, dims[-1], False
 
 
@@ -310,7 +309,7 @@ def packing_of(path, gengeo):
 def compression_estimate(job, model):
     o = shell_options(job["shell"])
     p = json.loads(o["params"])
-    n, rmin, rmax, height, exists = packing_of(o["packing"], model.gengeo)
+    n, rmin, rmax, height, exists = packing_of(o["packing"], model.gengeo, model.specs)
     E, rho = p["young_Pa"], p["density"]
     c = math.sqrt(E / rho)
     pwave = rmin * math.sqrt(rho / E)
@@ -385,6 +384,7 @@ MODELS = {"uniaxial_compression_run": compression_estimate, "packing": packing_e
 
 def estimate(config, per_job=False, forceall=False, extra=()):
     model = Model()
+    model.specs = packings.specs(plan_config.load(config))
     jobs = planned_jobs(config, extra=extra, forceall=forceall)
     by_rule = {}
     for job in jobs:
@@ -450,7 +450,7 @@ def estimate(config, per_job=False, forceall=False, extra=()):
 
 
 # ------------------------------------------------------------------------------------------------
-# Measuring: the benchmark behind analysis/throughput.csv
+# Measuring: the benchmark behind analysis/cost/throughput.csv
 
 
 def run_yade(args):
@@ -487,7 +487,7 @@ def lattice_packing(path, particles, radius=1.0e-3, gap=0.01):
         f.attrs["shape"] = "cylinder"
         f.attrs["dims"] = json.dumps([cyl_radius, height])
         f.attrs["particles"] = len(centres)
-        f.attrs["method"] = "simple cubic lattice (benchmark only, analysis/estimate_cost.py)"
+        f.attrs["method"] = "simple cubic lattice (benchmark only, analysis/cost/estimate.py)"
     return len(centres)
 
 
@@ -505,11 +505,12 @@ def grown_packing(shape, dims, radius_range, seed):
 
 
 def benchmark_params(config):
-    """Params of the first compression job of `config`'s dry run, as the workflow builds them."""
-    for job in planned_jobs(config, forceall=True):
-        if job["rule"] == "uniaxial_compression_run":
-            return json.loads(shell_options(job["shell"])["params"])
-    raise SystemExit(f"{config} plans no uniaxial_compression_run job")
+    """Params of the first compression run of `config` (a config file), as the workflow builds them."""
+    merged = plan_config.load(config)
+    runs = uniaxial_compression.runs(merged)
+    if not runs:
+        raise SystemExit(f"{config} plans no uniaxial_compression_run job")
+    return uniaxial_compression.run_params(merged, runs[0])
 
 
 def time_compression(packing, params, steps, workdir):
@@ -591,7 +592,7 @@ def calibrate_stop(patterns):
         raise SystemExit(f"no finished records match {patterns}")
     write_csv(STOP_STRAIN, rows, [
         "Axial strain at the end of finished compression runs, for the failure-strain model of estimate_cost.py.",
-        f"Made by: python -m analysis.estimate_cost --calibrate-stop {' '.join(shlex.quote(p) for p in patterns)}"])
+        f"Made by: python -m analysis.cost.estimate --calibrate-stop {' '.join(shlex.quote(p) for p in patterns)}"])
     print(f"{len(rows)} records -> {os.path.relpath(STOP_STRAIN, ROOT)}")
 
 
@@ -600,12 +601,12 @@ def main(argv=None):
     ap.add_argument("--config", default="config/paper.yaml", help="config file to plan (merged over config.yaml)")
     ap.add_argument("--per-job", action="store_true", help="one line per job too")
     ap.add_argument("--forceall", action="store_true", help="plan every job, as if nothing existed")
-    ap.add_argument("--measure", action="store_true", help="run the benchmark and rewrite analysis/throughput.csv")
+    ap.add_argument("--measure", action="store_true", help="run the benchmark and rewrite analysis/cost/throughput.csv")
     ap.add_argument("--sizes", type=int, nargs="*", default=[1500, 5000, 15000, 40000],
                     help="lattice benchmark sizes (particles) for --measure")
     ap.add_argument("--params-from", metavar="RECORD",
                     help="--measure: take the compression params from this finished record instead of the dry run")
-    ap.add_argument("--calibrate-stop", nargs="+", metavar="GLOB", help="finished records -> analysis/stop_strain.csv")
+    ap.add_argument("--calibrate-stop", nargs="+", metavar="GLOB", help="finished records -> analysis/cost/stop_strain.csv")
     ap.add_argument("snakemake_args", nargs="*", help="passed to the dry run (after --), e.g. --config results_dir=x")
     a = ap.parse_args(argv)
     if a.calibrate_stop:

@@ -1,6 +1,6 @@
 """Speed figures of the compression scene (`make bench`); prints, asserts nothing.
 
-    python analysis/benchmark.py --config config/config.yaml [--steps 3000] [--sizes 0 1 2]
+    python analysis/cost/benchmark.py --config config/config.yaml [--steps 3000] [--sizes 0 1 2]
 
 1. Particle-steps per second of the compression scene at three sizes (one YADE thread), recording
    on (the default records per transit) and off (one record at the end): the recording overhead.
@@ -10,8 +10,8 @@
 3. Pipeline overhead of a finished default compression study: job wall time (Snakemake benchmark
    files) minus time inside YADE's stepping loop (records), i.e. start-up, packing load, bonding, I/O.
 Each run stops at a fixed step cap (`--steps`), taken from the sample's elastic start.
-Other scenes add their figures through their own scripts (e.g. analysis/bench_stretching.py); ESyS-Particle
-beside YADE on the same GenGeo cylinder: analysis/bench_esys.py.
+Other scenes add their figures through their own scripts (e.g. analysis/cost/bench_stretching.py); ESyS-Particle
+beside YADE on the same GenGeo cylinder: analysis/cost/bench_esys.py.
 """
 import argparse
 import glob
@@ -22,16 +22,15 @@ import sys
 import tempfile
 
 import pandas as pd
-import yaml
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, ROOT)
+from analysis.cost import STRONG_BONDS  # noqa: E402
 from analysis.records import read_record  # noqa: E402
+from plan import config as plan_config, uniaxial_compression  # noqa: E402
 
 # (radius, height, rmin, rmax) of the three cylinders: about 500, 1,500 and 5,000 particles
 SIZES = [(0.0125, 0.05, 1.2e-3, 3.6e-3), (0.025, 0.1, 1.2e-3, 3.6e-3), (0.0375, 0.15, 1.2e-3, 3.6e-3)]
-SET = {"set_id": "bench", "density": 2260.0, "young_Pa": 1e11, "poisson": 0.25, "cohesion_Pa": 1e10,
-       "tan_angle": 1.0, "seed": 1}  # strong bonds: elastic throughout the capped run
 
 
 def yade(*args):
@@ -51,11 +50,10 @@ def packing(workdir, radius, height, rmin, rmax):
     return path
 
 
-def run(scene_config, packing_path, workdir, steps, **overrides):
-    params = {k: scene_config[k] for k in scene_config if k not in ("packing", "parameter_sets", "sets", "units")}
-    params.update(SET)
-    params.update({"max_steps": steps, "strain_cap": 0.5})
-    params.update(overrides)
+def run(config, packing_path, workdir, steps, **overrides):
+    """The workflow's compression run with strong bonds, capped at `steps` steps (seed 1: the benchmark packings')."""
+    params = uniaxial_compression.run_params(config, "bench", material=STRONG_BONDS)
+    params.update({"seed": 1, "max_steps": steps, "strain_cap": 0.5, **overrides})
     out = os.path.join(workdir, f"run_{len(os.listdir(workdir))}.h5")
     yade("yade_scripts/uniaxial_compression.py", "--packing", packing_path, "--params", json.dumps(params),
          "--out", out)
@@ -84,8 +82,7 @@ def main():
     parser.add_argument("--sizes", type=int, nargs="+", default=list(range(len(SIZES))),
                         help="which of the three cylinders (0: ~200, 1: ~1,600 (the default study's), 2: ~5,500 particles)")
     args = parser.parse_args()
-    with open(os.path.join(ROOT, args.config)) as f:
-        config = yaml.safe_load(f)
+    config = plan_config.load(args.config)
     scene = config["uniaxial_compression"]
     with tempfile.TemporaryDirectory() as workdir:
         print("# compression scene, one YADE thread, fixed step cap", args.steps)
@@ -97,11 +94,11 @@ def main():
               f"{'esys@1 cost':>12}")
         for radius, height, rmin, rmax in [SIZES[k] for k in args.sizes]:
             path = packing(workdir, radius, height, rmin, rmax)
-            on = run(scene, path, workdir, args.steps)
-            off = run(scene, path, workdir, args.steps, records_per_transit=1e-6)
-            eq17 = run(scene, path, workdir, args.steps, criterion="eq17")
-            esys = run(scene, path, workdir, args.steps, criterion="esys")
-            esys1 = run(scene, path, workdir, args.steps, criterion="esys", esys_every=1)
+            on = run(config, path, workdir, args.steps)
+            off = run(config, path, workdir, args.steps, records_per_transit=1e-6)
+            eq17 = run(config, path, workdir, args.steps, criterion="eq17")
+            esys = run(config, path, workdir, args.steps, criterion="esys")
+            esys1 = run(config, path, workdir, args.steps, criterion="esys", esys_every=1)
             cost = {name: 100 * (on["Mps_per_s"] / r["Mps_per_s"] - 1) for name, r in
                     (("eq17", eq17), ("esys", esys), ("esys1", esys1))}
             print(f"{on['particles']:>9} {on['steps']:>6} {on['Mps_per_s']:>13.3f} {off['Mps_per_s']:>14.3f} "
@@ -118,7 +115,7 @@ def main():
               f"= {100 * (total_job - total_loop) / total_job:.1f} % ({(total_job - total_loop) / len(overhead):.2f} s per job)")
     else:
         print("no finished compression runs under", config["results_dir"], "- run `make study` first")
-    for extra in ("analysis/bench_stretching.py", "analysis/bench_esys.py"):
+    for extra in ("analysis/cost/bench_stretching.py", "analysis/cost/bench_esys.py"):
         if os.path.exists(os.path.join(ROOT, extra)):
             print(f"\n# {extra}")
             sys.stdout.flush()

@@ -1,6 +1,6 @@
 """Benchmark: what leaving out rotations saves in the stretching scene (issue 4).
 
-    .venv/bin/python analysis/bench_stretching.py [--config config/config.yaml] [--model D] [--velocity 0.01]
+    .venv/bin/python analysis/cost/bench_stretching.py [--config config/config.yaml] [--model D] [--velocity 0.01]
                                                   [--repeat 1] [--packing P.h5] [--json out.json]
 
 Runs the same stretching run twice with the real YADE: once as the study's non-rotational bonds
@@ -21,28 +21,10 @@ import tempfile
 import time
 
 import h5py
-import yaml
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, ROOT)
-from analysis.stretching import run_params  # noqa: E402
-
-
-def merge(base, update):
-    for key, value in update.items():
-        if isinstance(value, dict) and isinstance(base.get(key), dict):
-            merge(base[key], value)
-        else:
-            base[key] = value
-    return base
-
-
-def packing_path(config):
-    spec = config["packings"][config["stretching"]["packing"]]
-    dims = "x".join(f"{d:g}" for d in spec["dims"])
-    rmin, rmax = spec["radius_range"]
-    name = f"{spec['shape']}_{dims}_r{rmin:g}-{rmax:g}_s{spec['seed']}"
-    return os.path.join(ROOT, config["results_dir"], "packings", name + ".h5")
+from plan import config as plan_config, packings, stretching  # noqa: E402
 
 
 def run_once(packing, params, workdir, tag):
@@ -79,18 +61,15 @@ def main(argv=None):
     ap.add_argument("--packing")
     ap.add_argument("--json")
     a = ap.parse_args(argv)
-    with open(os.path.join(ROOT, "config", "config.yaml")) as f:
-        config = yaml.safe_load(f)
-    with open(a.config) as f:  # a variant (config/smoke.yaml) is merged over config.yaml, as Snakemake does
-        merge(config, yaml.safe_load(f))
-    packing = a.packing or packing_path(config)
+    config = plan_config.load(a.config)  # a variant (config/smoke.yaml) merged over config.yaml, as Snakemake does
+    packing = a.packing or plan_config.in_root(packings.packing_file(config, config["stretching"]["packing"]))
     if not os.path.exists(packing):
         raise SystemExit(f"packing {packing} is missing: build it first, e.g. `.venv/bin/snakemake --cores 1 {packing}`")
     results = {"nrot": [], "rot": []}
     with tempfile.TemporaryDirectory() as work:
         for k in range(a.repeat):  # alternate, so that a change of machine load hits both variants
             for variant, rotations in (("nrot", False), ("rot", True)):
-                params = run_params(config, a.model, a.velocity, rotations=rotations)
+                params = stretching.params_for(config, a.model, a.velocity, rotations=rotations)
                 results[variant].append(run_once(packing, params, work, f"{variant}{k}"))
     best = {v: min(runs, key=lambda r: r["engine_ms_per_step"]) for v, runs in results.items()}
     nrot, rot = best["nrot"], best["rot"]

@@ -1,6 +1,6 @@
 """What leaving out what a scene does not need saves (issue #6): wall time with and without each item.
 
-    python -m analysis.leave_out_savings --config config/config.yaml --tables results/tables \
+    python -m analysis.cost.leave_out_savings --config config/config.yaml --tables results/tables \
         --compression-packing P.h5 --brazilian-packing P.h5 --stretching-packing P.h5 \
         [--calving-ice P.h5 --calving-water W.h5] [--runs results/runs] [--steps 3000] [--repeat 2]
 
@@ -24,6 +24,7 @@ Brazilian: the study's 0.2 mm of plate travel and our displacement cap; stretchi
 Writes leave_out_savings.csv|md (one row per scene and item) and leave_out_steps.csv|md (one row per run).
 """
 import argparse
+import copy
 import glob
 import json
 import math
@@ -38,23 +39,16 @@ import numpy as np
 import pandas as pd
 import yaml
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, ROOT)
 from analysis.records import read_record  # noqa: E402
 from analysis.tables import write_table  # noqa: E402
+from plan import brazilian, calving, stretching, uniaxial_compression  # noqa: E402
+from plan.scenes import SCENES  # noqa: E402
 
 SCRIPTS = os.path.join(ROOT, "yade_scripts")
 COMPRESSION_SET = "d2260_t07"   # a study set (Table 4 Test 7); elastic over a capped run
 GRAVITY = 9.81
-# Calving run keys: the same list as rules/common.smk calving_run_params
-CALVING_KEYS = ("geometry", "gravity", "ice", "water", "wall_young_Pa", "damping", "dt_fraction",
-                "allow_dt_above_bound", "bond_detection_factor", "preload", "sample_rate_hz", "receivers",
-                "detach_fraction", "after_impact_s", "detach_timeout_s", "max_time_s", "max_steps",
-                "speed_cap_factor", "main_body_margin_m")
-BRAZILIAN_KEYS = ("poisson", "tan_angle", "friction", "density", "damping", "plate_young_factor", "dt_fraction",
-                  "allow_dt_above_bound", "velocity_over_c", "ramp_transits", "records_per_transit",
-                  "displacement_cap", "stop_drop_fraction", "bond_detection_factor", "criterion", "eq17_every",
-                  "esys_every", "esys_beta1", "esys_beta2", "esys_truncated", "max_steps", "study_rmax")
 RECORDS_OFF = 1e-6              # records_per_transit that leaves one record at the end of a capped run
 
 
@@ -63,47 +57,23 @@ def log(msg):
 
 
 # ------------------------------------------------------------------------------------------------
-# Run parameters as the workflow builds them (rules/common.smk), from the config
+# Run parameters: the workflow's own (plan/), capped at `steps` steps
 
 
 def compression_params(config, steps):
-    scene = config["uniaxial_compression"]
-    sets = pd.read_csv(os.path.join(ROOT, scene["parameter_sets"])).set_index("set_id")
-    row, units = sets.loc[COMPRESSION_SET], scene["units"]
-    params = {k: scene[k] for k in (
-        "friction", "damping", "dt_fraction", "allow_dt_above_bound", "velocity_over_c", "velocity_per_strength",
-        "ramp_transits", "records_per_transit", "strain_cap", "stop_drop_fraction", "bond_detection_factor",
-        "criterion", "eq17_every", "esys_every", "esys_beta1", "esys_beta2", "esys_truncated")}
-    params.update({"set_id": COMPRESSION_SET, "density": float(row.density_kg_m3),
-                   "young_Pa": float(row.micro_young) * units["young_to_Pa"], "poisson": float(row.micro_poisson),
-                   "cohesion_Pa": float(row.micro_cohesion) * units["cohesion_to_Pa"],
-                   "tan_angle": float(row.tan_angle), "seed": config["packings"][scene["packing"]]["seed"],
-                   "max_steps": steps})
-    return params
+    return dict(uniaxial_compression.run_params(config, COMPRESSION_SET), max_steps=steps)
 
 
 def brazilian_params(config, run_id, steps):
-    scene = config["brazilian"]
-    params = {k: scene[k] for k in BRAZILIAN_KEYS}
-    params.update({"run_id": run_id, "young_Pa": scene["young"] * scene["units"]["young_to_Pa"],
-                   "cohesion_Pa": scene["cohesion"] * scene["units"]["cohesion_to_Pa"],
-                   "radius_range": config["packings"][run_id]["radius_range"],
-                   "seed": config["packings"][run_id]["seed"], "max_steps": steps})
-    return params
+    return dict(brazilian.run_params(config, run_id), max_steps=steps)
 
 
 def stretching_params(config, model, velocity, steps, rotations=False):
-    from analysis.stretching import run_params
-    params = run_params(config, model, velocity, rotations=rotations)
-    params["max_steps"] = steps
-    return params
+    return dict(stretching.params_for(config, model, velocity, rotations=rotations), max_steps=steps)
 
 
 def calving_params(config, scenario_height, overhang, steps):
-    scene = config["calving"]
-    params = {k: json.loads(json.dumps(scene[k])) for k in CALVING_KEYS}
-    params.update({"scenario": f"h{scenario_height:g}_L{overhang:g}", "height_m": scenario_height,
-                   "overhang_m": overhang, "seed": config["packings"][scene["ice_packing"]]["seed"]})
+    params = copy.deepcopy(calving.run_params(config, calving.scenario_id(scenario_height, overhang)))
     # A capped run: the shortest preload the scene allows, then `steps` steps in all.
     params["preload"]["max_time_s"] = params["preload"]["min_time_s"]
     params["max_steps"] = steps
@@ -179,11 +149,9 @@ def measure(scene, item, left_out, script, files, with_item, without_item, repea
 def absent_items():
     """Features no scene script builds at all, read from the scripts' source (no run needed)."""
     rows = []
-    sources = {os.path.basename(p)[:-3]: open(p).read() for p in glob.glob(os.path.join(SCRIPTS, "*.py"))}
-    scenes = {"uniaxial_compression": "uniaxial_compression", "brazilian": "brazilian",
-              "stretching": "stretching", "calving": "calving"}
-    for scene, name in scenes.items():
-        src = sources[name]
+    for scene, module in SCENES.items():
+        with open(os.path.join(ROOT, module.SCRIPT)) as f:
+            src = f.read()
         if not re.search(r"VTKRecorder|export\.VTK|vtk", src, re.I):
             rows.append({"scene": scene, "item": "VTK output", "left_out_in_workflow": "yes",
                          "how": "not built (no VTKRecorder or VTK export in the scene script)"})

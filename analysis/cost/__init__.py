@@ -1,0 +1,13 @@
+"""Tools that run YADE or ESyS-Particle themselves to measure cost, outside the workflow's records-to-tables path:
+
+    benchmark          particle-steps per second, recording and criterion overheads (`make bench`)
+    bench_esys         ESyS-Particle beside YADE on the same GenGeo cylinder (`make bench`)
+    bench_stretching   what leaving out rotations saves in the stretching scene
+    estimate           core-hours and memory of a config's planned jobs (`make estimate`)
+    leave_out_savings  wall time with and without what a scene leaves out (rule leave_out_savings)
+
+Each builds its runs' parameters with the workflow's own plan (plan/), so that it measures the runs the workflow makes.
+"""
+
+# A compression material whose bonds never break in a capped run: a benchmark measures stepping, not failure.
+STRONG_BONDS = {"density": 2260.0, "young_Pa": 1e11, "poisson": 0.25, "cohesion_Pa": 1e10, "tan_angle": 1.0}

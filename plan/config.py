@@ -1,0 +1,74 @@
+"""The config as the workflow sees it: loading (the merge Snakemake does), where files live, the error type.
+
+Every plan function takes the merged config dict (Snakemake's `config`, or `load(...)` here) and nothing else:
+paths in it are relative to the workflow's folder, ROOT.
+"""
+import copy
+import os
+
+import yaml
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+DEFAULT_CONFIG = os.path.join(ROOT, "config", "config.yaml")
+SCHEMA = os.path.join(ROOT, "config", "schema.yaml")
+
+
+class ConfigError(ValueError):
+    """A config value outside its allowed range (raised before any simulation starts)."""
+
+
+def merged(base, update):
+    """`base` updated by `update`, dictionaries merged key by key and everything else replaced (Snakemake's rule for
+    --configfile over `configfile:`); neither argument is changed."""
+    out = copy.deepcopy(base)
+    for key, value in update.items():
+        if isinstance(value, dict) and isinstance(out.get(key), dict):
+            out[key] = merged(out[key], value)
+        else:
+            out[key] = copy.deepcopy(value)
+    return out
+
+
+def load(*configfiles, overrides=None):
+    """config/config.yaml with each of `configfiles` merged over it in turn, then `overrides` (a dict, as --config)."""
+    with open(DEFAULT_CONFIG) as f:
+        config = yaml.safe_load(f)
+    for path in configfiles:
+        with open(path if os.path.isabs(path) else os.path.join(ROOT, path)) as f:
+            config = merged(config, yaml.safe_load(f) or {})
+    return merged(config, overrides or {})
+
+
+def in_root(path):
+    """A path of the config (relative to the workflow's folder) as an absolute path."""
+    return path if os.path.isabs(path) else os.path.join(ROOT, path)
+
+
+def enabled(config, scene):
+    """Whether the default target builds `scene` (config key `scenes`)."""
+    return scene in config["scenes"]
+
+
+def results(config, *parts):
+    """A path under results_dir, as the rules name it (relative to the workflow's folder unless results_dir is not)."""
+    return "/".join((config["results_dir"],) + parts)
+
+
+def table(config, name, ext):
+    return results(config, "tables", f"{name}.{ext}")
+
+
+def figure(config, name):
+    return results(config, "figures", f"{name}.png")
+
+
+def study_reference_files(config, *names):
+    """The study's own tables (CSV under reference_dir) that a table rule compares with."""
+    return [os.path.join(config["reference_dir"], name) for name in names]
+
+
+def resources(config, rule):
+    """Per-rule resources from the config (`resources.<rule>`), falling back to `resources.default`."""
+    out = dict(config["resources"]["default"])
+    out.update(config["resources"].get(rule, {}))
+    return out
