@@ -1,0 +1,13 @@
+"""The study's plan: which runs exist, which parameters each run gets, on which packings, which checks and outputs.
+
+Plain Python, no Snakemake: the workflow (rules/*.smk) wires these functions to files, and the tools that run YADE or
+ESyS themselves (analysis/cost/) call the same ones, so a run is planned in one place. Every function takes the merged
+config (Snakemake's `config`, or `plan.config.load(...)`).
+
+    scenes       the four scenes, once (SCENES), and what `snakemake study` builds
+    uniaxial_compression, brazilian, stretching, calving   one module per scene, one interface (plan/scenes.py)
+    packings     packing specs, file names, the packers' arguments
+    ladder, stability, radius_ratio, engine_comparison, calibration, audit   the cross-cutting studies
+    checks       every check of the config (the schema, then the cross-key rules), each error naming the key
+    config       loading a config as Snakemake merges it, paths under results_dir, resources
+"""

@@ -9,24 +9,23 @@ from plan.packings import packing_file
 from plan.scenes import SCENES
 
 
-def claims_prefixes(config):
-    """Scenes with a claims table (results/tables/<prefix>_claims.csv) in this config."""
-    return [module.PREFIX for scene, module in SCENES.items() if scene in config["scenes"]]
-
-
-def grown_packer_claims(config):
-    return [results(config, "tables", "grown_packer", f"{p}_claims.csv") for p in claims_prefixes(config)]
-
-
-def claims(config):
-    return [table(config, f"{p}_claims", "csv") for p in claims_prefixes(config)]
+def claims_pairs(config):
+    """(the grown packer's claims table, today's) of every enabled scene with a claims table that the last run on the
+    grown packings also made (kept in tables/grown_packer/)."""
+    pairs = []
+    for scene, module in SCENES.items():
+        if scene not in config["scenes"]:
+            continue
+        for path in module.outputs(config):
+            before = results(config, "tables", "grown_packer", os.path.basename(path))
+            if path.endswith("_claims.csv") and os.path.exists(before):
+                pairs.append((before, path))
+    return pairs
 
 
 def outputs(config):
     out = [table(config, "study_settings_audit", ext) for ext in ("csv", "md")]
-    # the verdicts before (grown packer) and after (GenGeo); only where the grown packer's tables exist
-    before = grown_packer_claims(config)
-    if before and all(os.path.exists(p) for p in before):
+    if claims_pairs(config):  # the verdicts before (grown packer) and after (GenGeo)
         out += [table(config, "claims_before_after", ext) for ext in ("csv", "md")]
     return out
 

@@ -65,8 +65,8 @@ rule claims_before_after:
     # Every claim's verdict on our grown packings (the last such run, kept in tables/grown_packer/) beside
     # its verdict on the study's GenGeo packings (issue 11): a verdict that flips is a finding.
     input:
-        before=audit.grown_packer_claims(config),
-        after=audit.claims(config),
+        before=[before for before, _ in audit.claims_pairs(config)],
+        after=[after for _, after in audit.claims_pairs(config)],
         code="analysis/claims_change.py",
     output:
         table=f"{RESULTS}/tables/claims_before_after.csv",
