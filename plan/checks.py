@@ -396,10 +396,19 @@ def engine_problems(config):
     return problems
 
 
-# The optional studies' rules, checked when one of their jobs is requested: target -> (what it is called, the check).
+def calibrate_problems(config):
+    """`snakemake calibrate` needs a calibration to run."""
+    if config.get("calibration"):
+        return []
+    return ["config key 'calibration' names no calibration; give one, e.g. --configfile config/calibration_identify.yaml "
+            "(README \"Calibration\")"]
+
+
+# The optional studies' rules, checked when one of their jobs (or target) is requested: target -> (its name, the check).
 DEFERRED = {"ladder": ("the ladder (`snakemake ladder`)", ladder_problems),
             "radius_ratio": ("`snakemake radius_ratio`", radius_ratio_problems),
-            "engine_comparison": ("`snakemake engine_comparison`", engine_problems)}
+            "engine_comparison": ("`snakemake engine_comparison`", engine_problems),
+            "calibrate": ("`snakemake calibrate`", calibrate_problems)}
 
 
 def require(study, config):

@@ -222,10 +222,7 @@ def calibration_input(key):
 
 
 def calibration_targets():
-    """`snakemake calibrate` without a calibration in the config: say how to give one (before any job)."""
-    outputs = calibration.outputs(config)
-    if not outputs and "calibrate" in sys.argv[1:]:
-        from plan.config import ConfigError
-        raise ConfigError("config key 'calibration' names no calibration; give one, e.g. --configfile "
-                          "config/calibration_identify.yaml (README \"Calibration\")")
-    return outputs
+    """What `snakemake calibrate` builds; without a calibration in the config it says how to give one (before any job)."""
+    if "calibrate" in sys.argv[1:]:
+        require("calibrate", config)
+    return calibration.outputs(config)

@@ -10,6 +10,7 @@ import os
 
 import pandas as pd
 import pytest
+import yaml
 
 from plan import (brazilian, calibration, calving, engine_comparison, ladder, packings, radius_ratio, stability,
                   stretching, uniaxial_compression)
@@ -25,8 +26,11 @@ def default():
     return load()
 
 
-def test_registry_lists_the_four_scenes_once_with_one_interface():
-    assert list(SCENES) == ["uniaxial_compression", "brazilian", "stretching", "calving"]
+def test_registry_lists_the_scenes_once_with_one_interface():
+    with open(os.path.join(ROOT, "config", "schema.yaml")) as f:
+        allowed = yaml.safe_load(f)["properties"]["scenes"]["items"]["enum"]
+    assert list(SCENES)[:4] == ["uniaxial_compression", "brazilian", "stretching", "calving"]  # the study's order
+    assert sorted(SCENES) == sorted(allowed)  # the schema's `scenes` are the registry's
     for name, module in SCENES.items():
         assert module.NAME == name
         assert os.path.exists(os.path.join(ROOT, module.SCRIPT)), module.SCRIPT
@@ -36,7 +40,8 @@ def test_registry_lists_the_four_scenes_once_with_one_interface():
 
 
 def test_default_smoke_and_paper_plans(default):
-    counts = {name: len(module.runs(default)) for name, module in SCENES.items()}
+    counts = {name: len(SCENES[name].runs(default)) for name in ("uniaxial_compression", "brazilian", "stretching",
+                                                                   "calving")}
     assert counts == {"uniaxial_compression": 39, "brazilian": 4, "stretching": 7 * 4, "calving": 3 * 3}
     assert len(stability.runs(default)) == 8 * 7
     # each ladder axis alone (the base rung once), the finest of all three, the base on two other seeds
