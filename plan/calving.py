@@ -2,7 +2,7 @@
 ice slab and the water settled once in its tank (rule calving_settle). A run's id is `h<height>_L<overhang>`.
 """
 from plan.config import enabled, figure, results, table
-from plan.packings import spec_file
+from plan.packings import packing_id
 
 NAME = "calving"
 PREFIX = "calving"
@@ -70,8 +70,7 @@ def settle_params(config):
 
 def water_settled_file(config, water_spec, folder="packings"):
     """The settled water of a water packing (cached like a packing)."""
-    name = spec_file(config, water_spec).rsplit("/", 1)[-1]
-    return results(config, folder, f"calving_water_settled_{name}")
+    return results(config, folder, f"calving_water_settled_{packing_id(config, water_spec)}.h5")
 
 
 def water_settled(config):

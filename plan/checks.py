@@ -11,7 +11,7 @@ import math
 import jsonschema
 import yaml
 
-from plan import calving, stability, stretching, uniaxial_compression
+from plan import brazilian, calving, engine_comparison, stability, stretching, uniaxial_compression
 from plan.config import SCHEMA, ConfigError
 from plan.packings import resolved
 from plan.scenes import SCENES
@@ -356,8 +356,6 @@ def calving_problems(config):
 
 def engine_problems(config):
     """Cross-key rules of the engine comparison: GenGeo packings (ESyS reads their .geo) and runs the YADE side has."""
-    from plan import brazilian, engine_comparison
-
     engine = engine_comparison.section(config)
     problems = []
     packings = config.get("packings") or {}

@@ -3,7 +3,7 @@
 reference) and the base rung on packings of other seeds (the scatter between realizations).
 """
 from plan.config import figure, results, table
-from plan.packings import packing_id, resolved, spec_file
+from plan.packings import resolved, spec_file
 
 
 def spec(config, scene):

@@ -14,7 +14,7 @@ from plan.checks import require, validate_config  # noqa: E402
 from plan.config import enabled, resources, study_reference_files as reference_files  # noqa: E402
 from plan.scenes import SCENES, study_outputs as study_targets  # noqa: E402
 
-# The deferred rules (ladder, radius ratio, engine comparison) are checked when one of their jobs is requested.
+# The deferred rules (ladder, radius ratio, engine comparison, calibrate) are checked when their jobs are requested.
 validate_config(config, ladder=False)
 
 RESULTS = config["results_dir"]
@@ -53,12 +53,15 @@ def packing_file(name, ext="h5"):
     return packings.packing_file(config, name, ext)
 
 
+PACKING_SPECS = packings.specs(config)  # packing id -> spec of every packing a rule may make (ladder rungs included)
+
+
 def get_packer_args(wildcards):
-    return packings.packer_args(packings.specs(config)[wildcards.packing_id])
+    return packings.packer_args(PACKING_SPECS[wildcards.packing_id])
 
 
 def get_gengeo_args(wildcards):
-    return packings.gengeo_args(packings.specs(config)[wildcards.packing_id])
+    return packings.gengeo_args(PACKING_SPECS[wildcards.packing_id])
 
 
 def scene_packing(scene, key="packing"):
