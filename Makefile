@@ -18,7 +18,7 @@ CALIBRATION ?= config/calibration_identify.yaml config/calibration_sandstone.yam
 DEBIAN_PACKAGES := yade python3-gengeo esys-particle python3-h5py python3-numpy python3-venv
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: study test bench tables ladder engine calibrate estimate lint install clean-runs
+.PHONY: study test bench tables ladder engine calibrate estimate estimate-check lint install clean-runs
 
 install: $(VENV)/.installed $(VENV_GL)/.installed .debian-installed
 
@@ -72,6 +72,10 @@ tables: install
 # Planned jobs, core-hours and memory per rule before a cluster run: make estimate CONFIG=config/paper.yaml
 estimate: install
 	$(VENV)/bin/python -m analysis.cost.estimate --config $(CONFIG)
+
+# The estimate against real runs of every scene at two sizes (results/tables/estimate_check.csv|md; about 25 min)
+estimate-check: install
+	$(VENV)/bin/python -m analysis.cost.estimate --check
 
 lint: install
 	$(SNAKEMAKE) --lint --configfile $(CONFIG)

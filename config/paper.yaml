@@ -5,43 +5,50 @@
 #   snakemake --profile profiles/slurm --configfile config/paper.yaml        # then submit (docs/cluster.md)
 #
 # Resources below come from `make estimate` with the throughput measured on a 2-core workstation
-# (analysis/cost/throughput.csv); re-measure on the cluster's nodes before a large submission.
+# (analysis/cost/throughput.csv); re-measure on the cluster's nodes before a large submission
+# (`python -m analysis.cost.estimate --measure`, about 15 minutes).
 results_dir: results_paper
 
 yade:
   checkpoint_minutes: 30          # runs of many hours save their state every 30 min and resume after a timeout
 
 resources:
-  # runtime in minutes per job (one core each), mem_mb per job. `make estimate CONFIG=config/paper.yaml` on
-  # GenGeo packings at Appendix B's settings (insertFails 1000; counts estimated from the GenGeo packings
-  # measured here, `GenGeoModel` in analysis/cost/estimate.py, rough): the study's cylinder holds about
-  # 580,000 spheres (the study reports about 100,000), its packing about 45 min; a compression run about
-  # 120 core-hours expected (4,700 for the 39 sets, 24,000 if every set ran to the strain cap), 5 GB.
-  # A run outlasts any single Slurm job: it saves a checkpoint every 30 min and resumes on each retry, so
-  # raise `retries` in profiles/slurm (a run needs 5-8 days of one core: as many 24-h jobs) or the runtime.
-  packing: {runtime: 720, mem_mb: 8000}
-  uniaxial_compression_run: {runtime: 1440, mem_mb: 8000}
-  tables: {runtime: 30, mem_mb: 2000}
-  # calving at the study's radii: ~21,500 particles, dt ~3e-5 s (water rmin 0.067 m), ~2e5 steps: ~2.5 core-hours per run (rough)
-  calving_run: {runtime: 360, mem_mb: 2000}
+  # runtime in minutes per job (one core each), mem_mb per job, retries for runs longer than one Slurm job: the
+  # suggestion of `python -m analysis.cost.estimate --config config/paper.yaml --forceall --resources` (1.5 x the
+  # longest job's expected CPU time, 1.25 x its memory; throughput measured on a 2-core workstation, 2026-12-17).
+  # Per rule (jobs, longest job): compression 39 runs of the study's cylinder at Appendix B's GenGeo settings
+  # (about 500,000 spheres by the GenGeo model; the study reports about 100,000), about 93 core-hours each,
+  # 151 the longest, 6 GB: 1,440-min jobs that checkpoint every 30 min, resubmitted up to 10 times (the longest
+  # run needs about 7 such jobs). Brazilian: 5 discs, 21,000-240,000 particles, 0.09-6.9 core-hours. Stability
+  # sweep: 56 runs of 10,000 steps on the study's cylinder, 3 core-hours each. Calving: 9 runs, 0.3 core-hours.
+  # Stretching: 28 runs, under a minute each. docs/cluster.md has the whole table; results/tables/estimate_check.md
+  # how far the model is from real runs.
+  packing: {runtime: 30, mem_mb: 2000}              # GenGeo, one thread: the cylinder about 13 min (estimate)
+  uniaxial_compression_run: {runtime: 1440, mem_mb: 7500, retries: 10}
+  brazilian_run: {runtime: 630, mem_mb: 3800}       # the g741 disc (240,000 particles) about 7 h; checkpoints every 30 min
+  stability_run: {runtime: 280, mem_mb: 7500}
+  stretching_run: {runtime: 10, mem_mb: 500}
+  calving_settle: {runtime: 20, mem_mb: 500}
+  calving_run: {runtime: 30, mem_mb: 1000}
+  tables: {runtime: 30, mem_mb: 2000}               # measured at smoke size (light_rules.csv): kept generous
 
 packings:
   # Study Section 4.2 / Appendix A: cylinder 0.2 m high, 0.1 m in diameter, radii 0.3-3 mm, GenGeo as in
   # config.yaml (the packer and its settings come from there). The study reports about 100,000 particles;
-  # GenGeo at insertFails 1000 fills these radii (ratio 10) to about 580,000 (estimate, see above).
+  # GenGeo at insertFails 1000 fills these radii (ratio 10) to about 500,000 (GenGeo model, see above).
   uniaxial_cylinder:
     shape: cylinder
     dims: [0.05, 0.2]             # radius, height (m)
     radius_range: [3.0e-4, 3.0e-3]
     seed: 1
   # Calving (Section 5.2, Table 13): the study's radii, ice 0.2-0.8 m and water 0.067-0.267 m, in the
-  # same planar slabs as config.yaml (GenGeo 2-D: about 1,500 ice and 20,000 water discs, estimated; the
-  # study's 3D blocks would hold far more water particles). docs/calving.md.
+  # same planar slabs as config.yaml (GenGeo 2-D: 820 ice and 10,207 water discs, made here for
+  # analysis/cost/estimate_check.yaml; the study's 3D blocks would hold far more water particles). docs/calving.md.
   calving_ice: {shape: slab, dims: [46.0, 10.0, 2.0], radius_range: [0.2, 0.8], seed: 1}
   calving_water: {shape: slab, dims: [35.0, 20.0, 2.0], radius_range: [0.067, 0.267], seed: 2}
   # Brazilian (Section 4.3): the same 10 mm x 5 mm disc as config.yaml, at the study's own radii: Rmax
-  # 0.2 mm, Rmin 0.1, 0.08, 0.06, 0.04, 0.027 mm (Rmax/Rmin 2 to 7.4): GenGeo gives about 21,000, 32,000,
-  # 57,000, 125,000 and 270,000 particles (estimated; the study: 5e4 to 2e6).
+  # 0.2 mm, Rmin 0.1, 0.08, 0.06, 0.04, 0.027 mm (Rmax/Rmin 2 to 7.4): GenGeo gives 21,469 (made here) and
+  # about 32,000, 55,000, 116,000 and 241,000 particles (GenGeo model; the study: 5e4 to 2e6).
   brazilian_g200: {shape: cylinder, dims: [0.005, 0.005], radius_range: [1.0e-4, 2.0e-4], seed: 1}
   brazilian_g250: {shape: cylinder, dims: [0.005, 0.005], radius_range: [8.0e-5, 2.0e-4], seed: 1}
   brazilian_g333: {shape: cylinder, dims: [0.005, 0.005], radius_range: [6.0e-5, 2.0e-4], seed: 1}

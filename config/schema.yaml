@@ -37,6 +37,7 @@ definitions:
     properties:
       runtime: {type: integer, minimum: 1, description: minutes}
       mem_mb: {type: integer, minimum: 100}
+      retries: {type: integer, minimum: 0, description: "resubmissions of a failed or timed-out job of this rule (a run that checkpoints resumes; default: the profile's retries)"}
       slurm_partition: {type: string}
       slurm_account: {type: string}
     additionalProperties: false

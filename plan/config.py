@@ -71,4 +71,10 @@ def resources(config, rule):
     """Per-rule resources from the config (`resources.<rule>`), falling back to `resources.default`."""
     out = dict(config["resources"]["default"])
     out.update(config["resources"].get(rule, {}))
+    out.pop("retries", None)  # a rule directive, not a resource (`retries`)
     return out
+
+
+def retries(config, rule):
+    """`resources.<rule>.retries`, or None: the profile's `retries` then applies (Snakemake's rule default)."""
+    return config["resources"].get(rule, {}).get("retries")

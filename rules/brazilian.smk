@@ -23,6 +23,7 @@ if not TABLES_ONLY:
         threads: 1
         resources:
             **resources_for("brazilian_run"),
+        retries: retries_for("brazilian_run")  # a run that checkpoints resumes where the timed-out job stopped
         shell:
             "{params.yade} -n -j{threads} -x {input.scene} --packing {input.packing}"
             " --params {params.run:q} --out {output.record} > {log} 2>&1"

@@ -11,7 +11,7 @@ sys.path.insert(0, workflow.basedir)
 from plan import (audit, brazilian, calibration, calving, engine_comparison, ladder, packings, radius_ratio,  # noqa: E402
                   stability, stretching, uniaxial_compression)
 from plan.checks import require, validate_config  # noqa: E402
-from plan.config import enabled, resources, study_reference_files as reference_files  # noqa: E402
+from plan.config import enabled, resources, retries, study_reference_files as reference_files  # noqa: E402
 from plan.scenes import SCENES, study_outputs as study_targets  # noqa: E402
 
 # The deferred rules (ladder, radius ratio, engine comparison, calibrate) are checked when their jobs are requested.
@@ -47,6 +47,10 @@ def to_json(params):
 
 def resources_for(rule_name):
     return resources(config, rule_name)
+
+
+def retries_for(rule_name):
+    return retries(config, rule_name)
 
 
 def packing_file(name, ext="h5"):

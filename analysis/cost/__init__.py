@@ -3,7 +3,11 @@
     benchmark          particle-steps per second, recording and criterion overheads (`make bench`)
     bench_esys         ESyS-Particle beside YADE on the same GenGeo cylinder (`make bench`)
     bench_stretching   what leaving out rotations saves in the stretching scene
-    estimate           core-hours and memory of a config's planned jobs (`make estimate`)
+    estimate           core-hours, longest job and memory of a config's planned jobs (`make estimate`): the CLI
+    scenes             the cost model of one planned job, one per scene (steps to the scene's stop x cost per step)
+    model              what the model is made of: measured throughput, time-step bounds, GenGeo counts, finished runs
+    measure            `estimate --measure`: the throughput behind the model (throughput.csv, light_rules.csv)
+    check              `estimate --check`: the model against real runs (results/tables/estimate_check.csv|md)
     leave_out_savings  wall time with and without what a scene leaves out (rule leave_out_savings)
 
 Each builds its runs' parameters with the workflow's own plan (plan/), so that it measures the runs the workflow makes.

@@ -1,15 +1,45 @@
-# Check of analysis/cost/estimate.py against a real run (docs/cluster.md): the largest compression that
-# runs here in a few minutes, merged over config/config.yaml. Predict, run, compare:
-#   python -m analysis.cost.estimate --config analysis/cost/estimate_check.yaml --per-job
-#   snakemake --cores 2 /tmp/estimate_check/runs/uniaxial_compression/d2260_t07.h5 \
-#       /tmp/estimate_check/runs/uniaxial_compression/d2260_t03.h5 --configfile analysis/cost/estimate_check.yaml
-#   (CPU seconds per job: cpu_time in /tmp/estimate_check/benchmarks/)
-results_dir: /tmp/estimate_check
-packings:
-  uniaxial_cylinder:               # the laptop cylinder scaled by 1.4 (radii as at laptop scale): ~4,500 spheres
-    shape: cylinder
-    dims: [0.035, 0.14]
-    radius_range: [1.2e-3, 3.6e-3]
-    seed: 1
-uniaxial_compression:
-  sets: [d2260_t07, d2260_t03]     # cohesion/E 1e-3 and 1e-2: failure after about 1e4 and 3e4 steps
+# The estimate against real runs: `python -m analysis.cost.estimate --check` (results/tables/estimate_check.csv|md).
+# Each case is a config (config files merged as Snakemake merges them, then `config:` over them) and a few of its
+# jobs. For each case the check prints the estimate of those jobs, runs them with Snakemake on one core
+# (`--cores 1`: one job at a time, so CPU time is not inflated by a neighbour), and puts the CPU seconds of each
+# job's Snakemake benchmark (cpu_time) beside the prediction. Finished jobs are not run again: delete
+# results_check/<case> to re-measure. Targets are relative to the case's results_dir (none: the default target).
+# Two sizes per scene; the study's size where it fits this machine (2 cores, 24 GiB) in an afternoon.
+cases:
+  smoke:                          # the integration tests' study, whole (config/smoke.yaml's default target, tables too)
+    configfiles: [config/config.yaml, config/smoke.yaml]
+    config: {results_dir: results_check/smoke}
+  default:                        # the laptop study (config.yaml): a sample of its jobs
+    configfiles: [config/config.yaml]
+    config: {results_dir: results_check/default}
+    targets:
+      - runs/uniaxial_compression/d2260_t07.h5
+      - runs/uniaxial_compression/d2260_t03.h5
+      - runs/brazilian/brazilian_g200.h5
+      - runs/brazilian/brazilian_g500.h5
+      - runs/stretching/A_v5.h5     # the stretching plate is the study's (10 x 10 x 1 mm, radii 0.1-0.3 mm)
+      - runs/stretching/G_v50.h5
+      - runs/stretching/D_v1.h5     # a calibration pull (1 mm/s)
+      - runs/calving/h3_L9.h5
+      - runs/stability/C1e8_dt0.9.h5
+  cylinder_x1.4:                  # compression on the laptop cylinder scaled by 1.4 at the laptop's radii
+    configfiles: [config/config.yaml]
+    config:
+      results_dir: results_check/cylinder_x1.4
+      packings:
+        uniaxial_cylinder: {packer: gengeo, shape: cylinder, dims: [0.035, 0.14], radius_range: [1.6e-3, 4.8e-3], seed: 1}
+    targets:
+      - runs/uniaxial_compression/d2260_t07.h5
+      - runs/uniaxial_compression/d2260_t03.h5
+  study_size:                     # config/paper.yaml, its smallest jobs: the g200 disc at the study's radii
+    configfiles: [config/config.yaml, config/paper.yaml]
+    config: {results_dir: results_check/study_size}
+    targets:
+      - runs/brazilian/brazilian_g200.h5
+  study_size_calving:             # paper.yaml's calving (the study's radii) at its lowest ledge, 0.5 s after impact
+    configfiles: [config/config.yaml, config/paper.yaml]
+    config:
+      results_dir: results_check/study_size_calving
+      calving: {heights_m: [3], overhangs_m: [9], after_impact_s: 0.5}
+    targets:
+      - runs/calving/h3_L9.h5
