@@ -57,7 +57,7 @@ def _estimate_lines(args, env=None):
 
 @pytest.mark.parametrize("config, targets", [
     (["config/paper.yaml"], []),                                       # the four scenes, stability, tables
-    (["config/smoke.yaml"], ["all", "ladder", "radius_ratio"]),        # the rules that reuse a scene's script
+    (["config/smoke.yaml"], ["all", "ladder", "radius_ratio", "engine_comparison"]),  # scenes reused, ESyS twins
 ])
 def test_every_planned_rule_has_a_cost_model_without_yade(config, targets, tmp_path):
     no_yade = tmp_path / "no_yade.yaml"
@@ -70,7 +70,8 @@ def test_every_planned_rule_has_a_cost_model_without_yade(config, targets, tmp_p
                   "calving_run"}
     assert simulating <= rules, rules
     if targets:
-        assert {"ladder_brazilian", "ladder_uniaxial_compression", "radius_ratio_run"} & rules, rules
+        assert {"ladder_uniaxial_compression", "radius_ratio_run", "esys_uniaxial_compression_run",
+                "esys_brazilian_run", "esys_stretching_run"} <= rules, rules
 
 
 def _cost_model(tmp_path, extra_yaml="", name="case.yaml"):

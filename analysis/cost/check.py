@@ -4,9 +4,9 @@
     python -m analysis.cost.estimate --check smoke default   # some of them
 
 For each case: the estimate of its jobs is made first, as a user makes it before any run (packings counted
-by the GenGeo model with the case's own packings left out of its points, not read from files), then Snakemake runs the jobs on one core, then each job's CPU
-seconds (its Snakemake benchmark's wall time: one thread on a core of its own) and its record (particles, steps) are put beside the prediction.
-Jobs already finished are not run again.
+by the GenGeo model with the case's own packings left out of its points, not read from files); then Snakemake
+runs the jobs on one core; then each job's CPU seconds (its Snakemake benchmark's wall time: one thread on a
+core of its own) and its record (particles, steps) are put beside the prediction. Finished jobs are not rerun.
 """
 import os
 import subprocess
@@ -21,7 +21,8 @@ CASES = os.path.join(ROOT, "analysis", "cost", "estimate_check.yaml")
 TARGET = 0.30  # |predicted / measured - 1| on every simulating row (issue 23)
 SHORT_S = 5.0  # jobs shorter than this are mostly YADE's or GenGeo's start-up: listed, not counted
 # where the model's stop data (stop_strain.csv, the committed tables of model.FinishedRuns) come from the default
-# study's own runs: on the default case only the throughput side of these rows is out of sample
+# study's own runs: on the default case (and engine_default, whose ESyS runs are engine_comparison.csv's) only the
+# throughput side of these rows is out of sample
 IN_SAMPLE_SCENES = {"uniaxial_compression", "brazilian", "stretching", "calving"}
 
 
@@ -89,7 +90,7 @@ def measured(job):
 
 def check(names=(), run=True):
     from analysis.cost.estimate import SNAKEMAKE, planned_jobs
-    rows = []
+    rows, seen = [], set()
     for name, case in cases(names).items():
         configfiles, targets = case_config(name, case)
         jobs = planned_jobs(configfiles, targets=targets, forceall=True)
@@ -102,9 +103,13 @@ def check(names=(), run=True):
         for job, est in predictions:
             if est is None or est.get("scene") is None:
                 continue  # tables: their cost is a measured constant (light_rules.csv), not a prediction
+            if job["output"] in seen:
+                continue  # a packing two cases share: one row
+            seen.add(job["output"])
             real = measured(job)
             ratio = est["cpu_s"] / real["cpu_s"] if real["cpu_s"] > 0 else float("nan")
-            in_sample = name == "default" and est["scene"] in IN_SAMPLE_SCENES
+            in_sample = ((name == "default" and est["scene"] in IN_SAMPLE_SCENES)
+                         or (name == "engine_default" and est["scene"].startswith("esys_")))
             rows.append({
                 "case": name, "rule": job["rule"], "job": job["wildcards"] or os.path.basename(job["output"].split(", ")[0]),
                 "scene": est["scene"], "particles_predicted": est["particles"], "particles": real["particles"],

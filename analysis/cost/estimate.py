@@ -99,6 +99,7 @@ def resources_key(job, est):
     scene = est.get("scene") if est else None
     if scene is None:
         return "calibration_step" if job["rule"].startswith("calibration_") else "tables"
+    scene = scene[len("esys_"):] if scene.startswith("esys_") else scene  # an ESyS run takes its YADE twin's
     return {"uniaxial_compression": "uniaxial_compression_run", "brazilian": "brazilian_run",
             "stretching": "stretching_run", "calving": "calving_run", "calving_settle": "calving_settle",
             "packing_gengeo": "packing", "packing_grown": "packing"}[scene]

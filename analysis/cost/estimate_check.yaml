@@ -43,3 +43,17 @@ cases:
       calving: {heights_m: [3], overhangs_m: [9], after_impact_s: 0.5}
     targets:
       - runs/calving/h3_L9.h5
+  engine_smoke:                   # ESyS-Particle 2.3.5 runs of the engine comparison (one worker), smoke packings
+    configfiles: [config/config.yaml, config/smoke.yaml]
+    config: {results_dir: results_check/smoke}
+    targets:
+      - runs/esys/uniaxial_compression/uniaxial_cylinder/d2260_t07.h5
+      - runs/esys/brazilian/brazilian_g333.h5
+      - runs/esys/stretching/G_v1.h5
+  engine_default:                 # the same on config.yaml's packings
+    configfiles: [config/config.yaml]
+    config: {results_dir: results_check/default}
+    targets:
+      - runs/esys/uniaxial_compression/uniaxial_cylinder/d2260_t07.h5
+      - runs/esys/brazilian/brazilian_g500.h5
+      - runs/esys/stretching/A_v5.h5

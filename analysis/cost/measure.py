@@ -24,7 +24,7 @@ import numpy as np
 
 from analysis.cost.model import (GENGEO_COUNTS, LIGHT_RULES, MEASURE_COMMAND, ROOT, SETTLE_TIMES, THROUGHPUT,
                                  read_csv, write_csv)
-from plan import brazilian, calving, config as plan_config, packings, stretching, uniaxial_compression
+from plan import brazilian, calving, config as plan_config, engine_comparison, packings, stretching, uniaxial_compression
 
 MEASURE_DIR = "results_check/measure"
 SNAKEMAKE = os.path.join(os.path.dirname(sys.executable), "snakemake")
@@ -203,7 +203,8 @@ def measure_scenes():
     config = plan_config.load(overrides={"results_dir": MEASURE_DIR})
     runs = {scene: plan_module.run_params(config, run_id) for scene, (plan_module, run_id, _, _) in SCENE_RUNS.items()}
     inputs = {scene: scene_inputs(scene, config, run_id) for scene, (_, run_id, _, _) in SCENE_RUNS.items()}
-    snakemake_make({"results_dir": MEASURE_DIR}, sorted({v for i in inputs.values() for v in i.values()}))
+    esys_packings = {packings.packing_file(config, name) for _, _, name, _, _ in ESYS_RUNS.values()}
+    snakemake_make({"results_dir": MEASURE_DIR}, sorted({v for i in inputs.values() for v in i.values()} | esys_packings))
     rows = []
     with tempfile.TemporaryDirectory() as workdir:
         for scene, (_, run_id, s1, sparse) in SCENE_RUNS.items():
@@ -216,26 +217,79 @@ def measure_scenes():
                 # the least CPU of REPEATS runs: a neighbour on the machine only ever adds to a run's CPU time
                 n_runs.append(min((time_scene(scene, inputs[scene], p, workdir) for _ in range(REPEATS)),
                                   key=lambda run: run[0]))
-            (cpu1, _, a1), (cpu2, rss, a2), (cpu3, _, a3) = n_runs
-            n = int(a2["particles"])
-            steps1, steps2, steps3 = int(a1["steps"]), int(a2["steps"]), int(a3["steps"])
-            dense = (cpu2 - cpu1) / (steps2 - steps1)  # CPU s per step at the scene's records
-            setup = max(0.0, cpu1 - steps1 * dense)
-            sparse = (cpu3 - setup) / steps3
-            rec_dense, rec_sparse = a2["records"] / steps2, a3["records"] / steps3
-            record = max(0.0, (dense - sparse) / max(rec_dense - rec_sparse, 1e-12) / n)
-            bare = dense - record * n * rec_dense
-            row = {"kind": scene, "packing_kind": "gengeo", "packing": os.path.basename(next(iter(inputs[scene].values()))),
-                   "particles": n, "steps": steps2, "cpu_s": cpu2, "setup_cpu_s": setup,
-                   "particle_steps_per_cpu_s": n / dense, "bare_particle_steps_per_cpu_s": n / bare,
-                   "record_cpu_s_per_particle": record, "records_per_step": rec_dense, "max_rss_mb": rss}
-            rows.append(row)
-            print(f"{scene} {run_id}: {n} particles, {steps1}/{steps2} steps in {cpu1:.1f}/{cpu2:.1f} "
-                  f"CPU s, {cpu3:.1f} with sparse records: {n / bare / 1e6:.3f} M particle-steps/s bare, "
-                  f"{record * 1e6:.3f} us per record and particle, set-up {row['setup_cpu_s']:.1f} s", flush=True)
+            rows.append(split_costs(scene, n_runs, os.path.basename(next(iter(inputs[scene].values())))))
     rows.append(settle_row(config))
     rows.append(gengeo_row(config))
+    return rows + measure_esys(config)
+
+
+# ESyS-Particle twin of a scene -> (plan.engine_comparison params function, its arguments, packing, steps s1,
+# sparse records)
+ESYS_RUNS = {
+    "uniaxial_compression": (engine_comparison.compression_params, ("uniaxial_cylinder", "d2260_t07"),
+                             "uniaxial_cylinder", 1000, {"records_per_transit": 1}),
+    "brazilian": (engine_comparison.brazilian_params, ("brazilian_g200",), "brazilian_g200", 1000,
+                  {"records_per_transit": 1}),
+    "stretching": (engine_comparison.stretching_params, ("G_v5",), "stretching_plate", 1000, {"record_strain": 1.0}),
+}
+
+
+def time_esys(scene, packing, params, workdir):
+    """Wall seconds (one worker, pinned with its master to one core by launch.py: core-seconds), max RSS of a rank
+    (MB) and the record's attributes of one ESyS run."""
+    out = os.path.join(workdir, f"esys_{scene}.h5")
+    started = time.time()
+    proc = subprocess.Popen([plan_config.load()["gengeo"]["python"], "esys_scripts/launch.py", "--workers", "1",
+                             "--timeout-minutes", "30", f"esys_scripts/{scene}.py", "--packing", packing,
+                             "--params", json.dumps(params), "--out", out], cwd=ROOT, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True)
+    log = proc.stdout.read()
+    _, status, usage = os.wait4(proc.pid, 0)
+    wall = time.time() - started
+    if os.waitstatus_to_exitcode(status) != 0:
+        raise SystemExit(f"ESyS {scene} failed:\n{log[-3000:]}")
+    import resource
+    rss = max(usage.ru_maxrss, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss) / 1024.0
+    attrs = record_attrs(out)
+    os.remove(out)
+    return wall, rss, attrs
+
+
+def measure_esys(config):
+    """Rows kind=esys_<scene>: ESyS's bare cost per particle-step, per record and particle, set-up."""
+    rows = []
+    with tempfile.TemporaryDirectory() as workdir:
+        for scene, (params_of, args, packing_name, s1, sparse) in ESYS_RUNS.items():
+            params = params_of(config, *args)
+            if "cohesion_Pa" in params:  # ESyS's discs and cylinders break sooner than s2: bonds that hold
+                params["cohesion_Pa"] *= 1e3
+            packing = packings.packing_file(config, packing_name)
+            runs = []
+            for steps, extra in ((s1, {}), (3 * s1, {}), (3 * s1, sparse)):
+                p = dict(params, max_steps=int(steps), **extra)
+                runs.append(min((time_esys(scene, packing, p, workdir) for _ in range(REPEATS)), key=lambda r: r[0]))
+            rows.append(split_costs(f"esys_{scene}", runs, os.path.basename(packing)))
     return rows
+
+
+def split_costs(kind, runs, packing):
+    """One throughput row from three runs (s1 and s2 steps at the scene's records, s2 with records far apart)."""
+    (cpu1, _, a1), (cpu2, rss, a2), (cpu3, _, a3) = runs
+    n = int(a2["particles"])
+    steps1, steps2, steps3 = int(a1["steps"]), int(a2["steps"]), int(a3["steps"])
+    dense = (cpu2 - cpu1) / (steps2 - steps1)  # CPU s per step at the scene's records
+    setup = max(0.0, cpu1 - steps1 * dense)
+    sparse = (cpu3 - setup) / steps3
+    rec_dense, rec_sparse = a2["records"] / steps2, a3["records"] / steps3
+    record = max(0.0, (dense - sparse) / max(rec_dense - rec_sparse, 1e-12) / n)
+    bare = dense - record * n * rec_dense
+    row = {"kind": kind, "packing_kind": "gengeo", "packing": packing, "particles": n, "steps": steps2, "cpu_s": cpu2,
+           "setup_cpu_s": setup, "particle_steps_per_cpu_s": n / dense, "bare_particle_steps_per_cpu_s": n / bare,
+           "record_cpu_s_per_particle": record, "records_per_step": rec_dense, "max_rss_mb": rss}
+    print(f"{kind}: {n} particles, {steps1}/{steps2} steps in {cpu1:.1f}/{cpu2:.1f} s, {cpu3:.1f} with sparse "
+          f"records: {n / bare / 1e6:.3f} M particle-steps/s bare, {record * 1e6:.3f} us per record and particle, "
+          f"set-up {setup:.1f} s", flush=True)
+    return row
 
 
 def benchmark_tsv(path):

@@ -138,9 +138,24 @@ class FinishedRuns:
         self.stretching = read_csv(os.path.join(tables, "stretching_strength.csv"))
         self.calving = read_csv(os.path.join(tables, "calving_impact.csv"))
         self.steps = read_csv(os.path.join(tables, "leave_out_steps.csv"))
+        self.engines = read_csv(os.path.join(tables, "engine_comparison.csv"))
         self.sources = [os.path.relpath(os.path.join(tables, f), ROOT) for f in (
             "brazilian_scaling.csv", "uniaxial_micro_macro.csv", "stretching_strength.csv", "calving_impact.csv",
-            "leave_out_steps.csv")]
+            "leave_out_steps.csv", "engine_comparison.csv")]
+
+    def esys_step_ratio(self, scene):
+        """ESyS steps / YADE steps of the engine comparison's cases of a scene (engine_comparison.csv): the median
+        over the cases that broke (ESyS's bonds fail sooner: compression 0.41-1.32, Brazilian 0.39-0.61), or over
+        all of them when none broke (stretching: 0.88-1.04)."""
+        prefix = {"uniaxial_compression": "uniaxial_", "brazilian": "brazilian_", "stretching": "stretching_"}[scene]
+        cases = {}
+        for r in self.engines:
+            if str(r["packing"]).startswith(prefix):
+                case = cases.setdefault((r["packing"], r["set_id"]), {"ratio": r["esys_steps"] / r["yade_steps"]})
+                if r["quantity"] == "broke":
+                    case["broke"] = str(r["esys"]) == "True"
+        broke = [c["ratio"] for c in cases.values() if c.get("broke")]
+        return float(np.median(broke or [c["ratio"] for c in cases.values()]))
 
     def network_points(self, default, grown_points=()):
         """(rmax/rmin, network bound / P-wave bound) of finished GenGeo runs, and grown points beyond them

@@ -22,6 +22,8 @@ from bounds import pwave_bound
 from plan import config as plan_config
 
 CHECKPOINTED = {"uniaxial_compression", "brazilian"}  # scene scripts with dem.checkpoint (resume after a timeout)
+ESYS_SCENES = {"uniaxial_compression": lambda model, o: model.uniaxial_compression(o),  # esys_scripts/<scene>.py
+               "brazilian": lambda model, o: model.brazilian(o), "stretching": lambda model, o: model.stretching(o)}
 # docs/stability.md: runs above 1.107-1.139 x the network's Gershgorin bound blew up and the watchdog stopped
 # them 14-76 steps in
 UNSTABLE_OVER_NETWORK = 1.12
@@ -42,8 +44,12 @@ def shell_options(shell):
 
 
 def scene_of(job):
-    """The scene (or packer) a job runs, from the script on its command line; None for the table rules."""
+    """The scene (or packer) a job runs, from the script on its command line ('esys_<scene>' for an ESyS-Particle
+    run); None for the table rules."""
     shell = job.get("shell") or ""
+    m = re.search(r"esys_scripts/launch\.py .*?esys_scripts/(\w+)\.py", shell)
+    if m:
+        return "esys_" + m.group(1)
     m = re.search(r"yade_scripts/(\w+)\.py", shell)
     if m:
         return m.group(1)
@@ -82,9 +88,12 @@ class CostModel:
         estimator = {"uniaxial_compression": self.uniaxial_compression, "brazilian": self.brazilian,
                      "stretching": self.stretching, "calving": self.calving, "calving_settle": self.calving_settle,
                      "packing_gengeo": self.packing_gengeo, "packing_grown": self.packing_grown}.get(scene)
-        if estimator is None:  # a script with no model: named in the estimate, never guessed
+        if scene.startswith("esys_") and scene[5:] in ESYS_SCENES:
+            est = self.esys(scene, job)
+        elif estimator is None:  # a script with no model: named in the estimate, never guessed
             return None
-        est = estimator(shell_options(job["shell"]))
+        else:
+            est = estimator(shell_options(job["shell"]))
         est["scene"] = scene
         est["checkpointed"] = scene in CHECKPOINTED
         return est
@@ -99,7 +108,29 @@ class CostModel:
         step = self.thr.step_cpu(scene, n, records_per_step)
         setup = self.thr.setup(n, scene)
         return {"particles": n, "dt": dt, "steps": steps, "steps_upper": steps_upper, "cpu_s": setup + steps * step,
-                "cpu_s_upper": setup + steps_upper * step, "mem_mb": self.thr.memory_mb(n, scene), **extra}
+                "cpu_s_upper": setup + steps_upper * step, "mem_mb": self.thr.memory_mb(n, scene),
+                "records_per_step": records_per_step, **extra}
+
+    def esys(self, scene, job):
+        """An ESyS-Particle run of a scene: the YADE scene's steps (same params, stop rule and dt rule) times ESyS's
+        steps / YADE's on the engine comparison's cases of the scene (`FinishedRuns.esys_step_ratio`: its bonds
+        break sooner), at ESyS's own measured cost per step and record (kind esys_<scene> in throughput.csv), in
+        core-seconds: the job holds `threads` cores (its workers; the master shares the first), assumed to scale
+        perfectly. The upper bound: every run to the YADE scene's cap."""
+        o = shell_options(job["shell"])
+        yade = ESYS_SCENES[scene[5:]](self, o)
+        records = yade.get("records_per_step") or self._compression_records_per_step(o, yade["dt"])
+        steps = yade["steps"] * self.finished.esys_step_ratio(scene[5:])
+        est = self._cost(scene, yade["particles"], steps, yade["steps_upper"], records, yade["dt"],
+                         capped=yade.get("capped", False))
+        est["mem_mb"] *= 1 + job.get("threads", 1)  # RSS of one rank (measured); the master and each worker hold one
+        return est
+
+    def _compression_records_per_step(self, o, dt):
+        p = json.loads(o["params"])
+        _, _, _, dims, _ = self.packing(o["packing"])
+        transit = dims[-1] / math.sqrt(p["young_Pa"] / p["density"])
+        return 1.0 / max(1, int(round(transit / dt / p["records_per_transit"])))
 
     # --- scenes ------------------------------------------------------------------------------------------
 
