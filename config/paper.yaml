@@ -19,13 +19,13 @@ resources:
   # Per rule (jobs, longest job): compression 39 runs of the study's cylinder at Appendix B's GenGeo settings
   # (about 500,000 spheres by the GenGeo model; the study reports about 100,000), about 93 core-hours each,
   # 151 the longest, 6 GB: 1,440-min jobs that checkpoint every 30 min, resubmitted up to 10 times (the longest
-  # run needs about 7 such jobs). Brazilian: 5 discs, 21,000-240,000 particles, 0.1-7.9 core-hours. Stability
+  # run needs about 7 such jobs). Brazilian: 5 discs, 21,000-240,000 particles, 0.1-8.0 core-hours. Stability
   # sweep: 56 runs of 10,000 steps on the study's cylinder, 3 core-hours each. Calving: 9 runs, 0.3 core-hours.
   # Stretching: 28 runs, under a minute each. docs/cluster.md has the whole table; results/tables/estimate_check.md
   # how far the model is from real runs.
   packing: {runtime: 30, mem_mb: 2000}              # GenGeo, one thread: the cylinder about 13 min (estimate)
   uniaxial_compression_run: {runtime: 1440, mem_mb: 7500, retries: 10}
-  brazilian_run: {runtime: 720, mem_mb: 3800}       # the g741 disc (240,000 particles) about 8 h; checkpoints every 30 min
+  brazilian_run: {runtime: 780, mem_mb: 3800}       # the g741 disc (240,000 particles) about 8 h; checkpoints every 30 min
   stability_run: {runtime: 280, mem_mb: 7500}
   stretching_run: {runtime: 10, mem_mb: 500}
   calving_settle: {runtime: 20, mem_mb: 500}

@@ -154,7 +154,7 @@ def measure_compression(sizes, params_from=None):
 # ------------------------------------------------------------------------------------------------
 # The other scenes: their own default packing
 
-# scene -> (plan module, run id of config.yaml, steps s1, params of sparse records, input options)
+# scene -> (plan module, run id of config.yaml, steps s1, params that put the records far apart)
 SCENE_RUNS = {
     "brazilian": (brazilian, "brazilian_g200", 1500, {"records_per_transit": 1}),
     "stretching": (stretching, "G_v5", 1000, {"record_strain": 1.0}),
@@ -248,8 +248,7 @@ def time_esys(scene, packing, params, workdir):
     wall = time.time() - started
     if os.waitstatus_to_exitcode(status) != 0:
         raise SystemExit(f"ESyS {scene} failed:\n{log[-3000:]}")
-    import resource
-    rss = max(usage.ru_maxrss, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss) / 1024.0
+    rss = usage.ru_maxrss / 1024.0  # wait4: the largest process of the launcher's tree (a rank)
     attrs = record_attrs(out)
     os.remove(out)
     return wall, rss, attrs
@@ -363,7 +362,9 @@ def measure(sizes, params_from=None, scenes_only=False):
     started = time.time()
     if scenes_only:
         rows = [r for r in read_csv(THROUGHPUT) if r["kind"] in ("compression", "packing")]
-        params_note = "compression rows kept from the previous measurement"
+        with open(THROUGHPUT) as f:
+            made = [line[2:].strip() for line in f if line.startswith(("# Made by:", "# compression rows"))]
+        params_note = "Compression rows kept from: " + (made[-1] if made else "an earlier measurement") + "."
     else:
         rows, params = measure_compression(sizes, params_from)
         params_note = (f"Compression params: set {params.get('set_id')} ({params_from or 'config/config.yaml'}), "
@@ -379,6 +380,8 @@ def measure(sizes, params_from=None, scenes_only=False):
         "extra steps / extra CPU s; setup_cpu_s = what the shorter run spent besides its steps.",
         "kind=brazilian|stretching|calving: the scene on config.yaml's packing (analysis/cost/measure.py SCENE_RUNS),"
         " two step counts plus one with records far apart: bare throughput, CPU s per record and particle.",
+        "kind=esys_<scene>: the same for the ESyS-Particle twin (ESYS_RUNS; launch.py, one worker: wall seconds of"
+        " one core), bonds 1000 x stronger so that no run ends before its steps; max_rss_mb: one rank.",
         "kind=calving_settle, packing_gengeo: from the Snakemake benchmarks of those jobs under " + MEASURE_DIR + ".",
         "kind=packing: one make_packing.py run (its steps and CPU seconds).",
         "network_over_pwave: the bonded network's time-step bound over the P-wave bound (record attributes)."])
