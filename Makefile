@@ -73,7 +73,7 @@ tables: install
 estimate: install
 	$(VENV)/bin/python -m analysis.cost.estimate --config $(CONFIG)
 
-# The estimate against real runs of every scene at two sizes (results/tables/estimate_check.csv|md; about 25 min)
+# The estimate against real runs of every scene at two sizes (results/tables/estimate_check.csv|md; about 30 min)
 estimate-check: install
 	$(VENV)/bin/python -m analysis.cost.estimate --check
 
