@@ -14,7 +14,7 @@ import subprocess
 import numpy as np
 import yaml
 
-from analysis.cost.model import ROOT, TABLES
+from analysis.cost.model import ROOT, SNAKEMAKE, TABLES, benchmark_tsv
 from analysis.cost.scenes import CostModel
 
 CASES = os.path.join(ROOT, "analysis", "cost", "estimate_check.yaml")
@@ -56,8 +56,9 @@ def case_config(name, case):
     return [*case["configfiles"], os.path.relpath(path, ROOT)], targets
 
 
-def run_case(configfiles, targets, snakemake):
-    proc = subprocess.run([snakemake, "--cores", "1", "--nocolor", "--workflow-profile", "none", *targets,
+def run_case(configfiles, targets):
+    """Make `targets` with the workflow itself, one job at a time, under the config files; raise on failure."""
+    proc = subprocess.run([SNAKEMAKE, "--cores", "1", "--nocolor", "--workflow-profile", "none", *targets,
                            "--configfile", *configfiles], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                           text=True)
     if proc.returncode != 0:
@@ -65,19 +66,13 @@ def run_case(configfiles, targets, snakemake):
 
 
 def measured(job):
-    """Seconds and max RSS of a finished job (its Snakemake benchmark), particles and steps of its output.
-
-    The seconds are the benchmark's wall time `s`: every job here is one YADE or GenGeo thread with a core
-    of its own (the check runs one job at a time), so wall time is its CPU time (a stretching run of the
-    default case: 18.4 s of CPU in its loop, 19.1 s wall). The benchmark's cpu_time is not used: Snakemake
-    samples it every second for 30 s, then every 30 s (snakemake/benchmark.py, BENCHMARK_INTERVAL), and keeps
-    the last sample, so a 20-s job reads 15 s."""
-    import csv
+    """Seconds and max RSS of a finished job (its Snakemake benchmark's wall time: every job here is one YADE or
+    GenGeo thread with a core of its own, the check running one job at a time; `model.benchmark_tsv`), particles
+    and steps of its output."""
     out = {"cpu_s": float("nan"), "max_rss_mb": float("nan"), "particles": float("nan"), "steps": float("nan")}
     if job["benchmark"] and os.path.exists(os.path.join(ROOT, job["benchmark"])):
-        with open(os.path.join(ROOT, job["benchmark"])) as f:
-            row = list(csv.DictReader(f, delimiter="\t"))[-1]
-        out.update(cpu_s=float(row["s"]), max_rss_mb=float(row["max_rss"]))
+        seconds, rss = benchmark_tsv(os.path.join(ROOT, job["benchmark"]))
+        out.update(cpu_s=seconds, max_rss_mb=rss)
     path = os.path.join(ROOT, job["output"].split(", ")[0])
     if path.endswith(".h5") and os.path.exists(path):
         import h5py
@@ -89,17 +84,19 @@ def measured(job):
 
 
 def check(names=(), run=True):
-    from analysis.cost.estimate import SNAKEMAKE, planned_jobs
+    from analysis.cost.estimate import planned_jobs
     rows, seen = [], set()
     for name, case in cases(names).items():
         configfiles, targets = case_config(name, case)
-        jobs = planned_jobs(configfiles, targets=targets, forceall=True)
+        # Snakemake's dry run lists jobs in no fixed order: sorted, so that a rerun writes the same table
+        jobs = sorted(planned_jobs(configfiles, targets=targets, forceall=True),
+                      key=lambda j: (j["rule"], j["wildcards"], j["output"]))
         made_here = [j["wildcards"].split("packing_id=", 1)[1] for j in jobs if j["rule"] == "packing_gengeo"]
         model = CostModel(configfiles, use_files=False, exclude_packings=made_here)  # unseen packings only
         predictions = [(job, model.job(job)) for job in jobs]
         if run:
             print(f"case {name}: running {len(jobs)} jobs (Snakemake, one core) ...", flush=True)
-            run_case(configfiles, targets, SNAKEMAKE)
+            run_case(configfiles, targets)
         for job, est in predictions:
             if est is None or est.get("scene") is None:
                 continue  # tables: their cost is a measured constant (light_rules.csv), not a prediction

@@ -35,15 +35,13 @@ import os
 import re
 import shlex
 import subprocess
-import sys
 
 import numpy as np
 
-from analysis.cost.model import ROOT, STOP_STRAIN, THROUGHPUT, write_csv  # noqa: E402
+from analysis.cost.model import ROOT, SNAKEMAKE, STOP_STRAIN, THROUGHPUT, write_csv  # noqa: E402
 from analysis.cost.scenes import CostModel  # noqa: E402
 from plan import config as plan_config  # noqa: E402
 
-SNAKEMAKE = os.path.join(os.path.dirname(sys.executable), "snakemake")
 SAFETY = 1.5  # suggested Slurm runtime = SAFETY x the longest job's expected CPU time (one core per job)
 MAX_JOB_MINUTES = 1440  # longest runtime suggested for one Slurm job; longer runs checkpoint and retry
 

@@ -16,29 +16,34 @@ import json
 import math
 import os
 import subprocess
-import sys
 import tempfile
 import time
 
 import numpy as np
 
 from analysis.cost.model import (GENGEO_COUNTS, LIGHT_RULES, MEASURE_COMMAND, ROOT, SETTLE_TIMES, THROUGHPUT,
-                                 read_csv, write_csv)
+                                 benchmark_tsv, read_csv, write_csv)
 from plan import brazilian, calving, config as plan_config, engine_comparison, packings, stretching, uniaxial_compression
 
 MEASURE_DIR = "results_check/measure"
-SNAKEMAKE = os.path.join(os.path.dirname(sys.executable), "snakemake")
+
+
+def run_timed(cmd):
+    """Run a command to its end; return (CPU seconds of its process tree, wall seconds, max RSS MB of its largest
+    process, output). wait4: user + sys of the process and every descendant it waited for."""
+    started = time.time()
+    proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    out = proc.stdout.read()
+    _, status, usage = os.wait4(proc.pid, 0)
+    if os.waitstatus_to_exitcode(status) != 0:
+        raise SystemExit(f"{' '.join(cmd)} failed:\n{out[-3000:]}")
+    return usage.ru_utime + usage.ru_stime, time.time() - started, usage.ru_maxrss / 1024.0, out
 
 
 def run_yade(args):
     """Run YADE (one thread); return (CPU seconds, max RSS MB, stdout)."""
-    proc = subprocess.Popen(["yade", "-n", "-j1", "-x", *map(str, args)], cwd=ROOT, stdout=subprocess.PIPE,
-                            stderr=subprocess.STDOUT, text=True)
-    out = proc.stdout.read()
-    _, status, usage = os.wait4(proc.pid, 0)
-    if os.waitstatus_to_exitcode(status) != 0:
-        raise SystemExit(f"yade {' '.join(map(str, args))} failed:\n{out[-3000:]}")
-    return usage.ru_utime + usage.ru_stime, usage.ru_maxrss / 1024.0, out
+    cpu, _, rss, out = run_timed(["yade", "-n", "-j1", "-x", *map(str, args)])
+    return cpu, rss, out
 
 
 def record_attrs(path):
@@ -166,17 +171,14 @@ REPEATS = 2
 
 
 def snakemake_make(config_overrides, targets):
-    """Make inputs with the workflow itself (one core) under MEASURE_DIR; returns nothing, raises on failure."""
+    """Make inputs with the workflow itself (one core) under MEASURE_DIR, config.yaml with `config_overrides`."""
+    import yaml
+    from analysis.cost.check import run_case
     os.makedirs(os.path.join(ROOT, MEASURE_DIR), exist_ok=True)
     case = os.path.join(ROOT, MEASURE_DIR, "case.yaml")
-    import yaml
     with open(case, "w") as f:
         yaml.safe_dump(config_overrides, f)
-    proc = subprocess.run([SNAKEMAKE, "--cores", "1", "--nocolor", "--workflow-profile", "none", *targets,
-                           "--configfile", "config/config.yaml", case], cwd=ROOT, stdout=subprocess.PIPE,
-                          stderr=subprocess.STDOUT, text=True)
-    if proc.returncode != 0:
-        raise SystemExit(f"snakemake failed:\n{proc.stdout[-3000:]}")
+    run_case(["config/config.yaml", case], targets)
 
 
 def scene_inputs(scene, config, run_id):
@@ -238,17 +240,9 @@ def time_esys(scene, packing, params, workdir):
     """Wall seconds (one worker, pinned with its master to one core by launch.py: core-seconds), max RSS of a rank
     (MB) and the record's attributes of one ESyS run."""
     out = os.path.join(workdir, f"esys_{scene}.h5")
-    started = time.time()
-    proc = subprocess.Popen([plan_config.load()["gengeo"]["python"], "esys_scripts/launch.py", "--workers", "1",
-                             "--timeout-minutes", "30", f"esys_scripts/{scene}.py", "--packing", packing,
-                             "--params", json.dumps(params), "--out", out], cwd=ROOT, stdout=subprocess.PIPE,
-                            stderr=subprocess.STDOUT, text=True)
-    log = proc.stdout.read()
-    _, status, usage = os.wait4(proc.pid, 0)
-    wall = time.time() - started
-    if os.waitstatus_to_exitcode(status) != 0:
-        raise SystemExit(f"ESyS {scene} failed:\n{log[-3000:]}")
-    rss = usage.ru_maxrss / 1024.0  # wait4: the largest process of the launcher's tree (a rank)
+    _, wall, rss, _ = run_timed([plan_config.load()["gengeo"]["python"], "esys_scripts/launch.py", "--workers", "1",
+                                 "--timeout-minutes", "30", f"esys_scripts/{scene}.py", "--packing", packing,
+                                 "--params", json.dumps(params), "--out", out])
     attrs = record_attrs(out)
     os.remove(out)
     return wall, rss, attrs
@@ -289,14 +283,6 @@ def split_costs(kind, runs, packing):
           f"records: {n / bare / 1e6:.3f} M particle-steps/s bare, {record * 1e6:.3f} us per record and particle, "
           f"set-up {setup:.1f} s", flush=True)
     return row
-
-
-def benchmark_tsv(path):
-    """Wall seconds (= CPU seconds of a one-thread job alone on its core: check.measured) and max RSS MB."""
-    import csv
-    with open(path) as f:
-        row = list(csv.DictReader(f, delimiter="\t"))[-1]
-    return float(row["s"]), float(row["max_rss"])
 
 
 def settle_row(config):

@@ -31,6 +31,7 @@ LIGHT_RULES = os.path.join(ROOT, "analysis", "cost", "light_rules.csv")
 TABLES = os.path.join(ROOT, "results", "tables")
 PACKINGS_TABLE = os.path.join(TABLES, "packings.csv")
 MEASURE_COMMAND = "python -m analysis.cost.estimate --measure"
+SNAKEMAKE = os.path.join(os.path.dirname(sys.executable), "snakemake")
 SOLID_FRACTION = 0.6  # packing/make_packing.py TARGET_SOLID_FRACTION
 
 
@@ -61,6 +62,16 @@ def write_csv(path, rows, comment):
         for r in rows:
             writer.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()})
     os.replace(path + ".tmp", path)
+
+
+def benchmark_tsv(path):
+    """Wall seconds and max RSS (MB) of a Snakemake benchmark file's last row. The wall time is the CPU time of a
+    one-thread job alone on its core; the file's cpu_time is not used: Snakemake samples it every second for 30 s,
+    then every 30 s (snakemake/benchmark.py, BENCHMARK_INTERVAL), and keeps the last sample, so a 20-s job reads
+    15 s (a stretching run of the default case: 18.4 s of CPU in its loop, 19.1 s wall)."""
+    with open(path) as f:
+        row = list(csv.DictReader(f, delimiter="\t"))[-1]
+    return float(row["s"]), float(row["max_rss"])
 
 
 def time_step(density, young, rmin, rmax, fraction, network_ratio=float("inf")):

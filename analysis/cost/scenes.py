@@ -74,6 +74,7 @@ class CostModel:
         from plan import packings
         self.specs = packings.specs(self.config)
         self.use_files = use_files  # False: count every packing from its spec, as before any run (the check)
+        self._packings = {}
         self.light = {r["rule"]: r for r in read_csv(LIGHT_RULES)}
         stops = read_csv(STOP_STRAIN)
         failed = [r for r in stops if str(r["stop_reason"]).startswith("failure")]
@@ -99,7 +100,10 @@ class CostModel:
         return est
 
     def packing(self, path):
-        return packing_of(path, self.gengeo, self.specs, self.use_files)
+        """model.packing_of, once per packing: the paper plan runs 95 jobs on one cylinder of 500,000 spheres."""
+        if path not in self._packings:
+            self._packings[path] = packing_of(path, self.gengeo, self.specs, self.use_files)
+        return self._packings[path]
 
     def net(self, ratio):
         return network_over_pwave(self.network, ratio)
