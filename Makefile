@@ -52,6 +52,7 @@ test: install
 bench: install
 	$(VENV)/bin/python analysis/cost/benchmark.py --config $(CONFIG)
 	$(VENV)/bin/python analysis/cost/bench_esys.py --config $(CONFIG)
+	$(VENV)/bin/python analysis/cost/profile_scene.py --config $(CONFIG)
 
 # Error against run time: every scene's resolution ladder (results/tables/error_vs_runtime*.csv, README.md)
 ladder: install

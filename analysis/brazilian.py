@@ -17,7 +17,7 @@ import math
 
 import numpy as np
 
-from analysis.records import read_record
+from analysis.records import breaking_rule, engine_model, read_record
 
 ELASTIC_CHECK = 0.25      # "small displacement": d = 0.25 d_c
 NUCLEATION_SHARE = 0.01   # the first 1 % of broken bonds
@@ -125,7 +125,8 @@ def analyse(path):
         "bonds_initial": int(a["bonds_initial"]),
         "coordination_number": 2.0 * a["bonds_initial"] / a["particles"],  # bonds per particle x 2
         "packer": a["packing"].get("packer", "grown"),
-        "breaking_rule": p.get("criterion", "yade"),
+        "engine_model": engine_model(a, p),
+        "breaking_rule": breaking_rule(p),
         "solid_fraction": float(a["packing"]["solid_fraction"]),
         "Pmax_N": pmax,
         "d_c_m": d_c,

@@ -27,7 +27,7 @@ FIGURES = {"load": "brazilian_load_displacement.png", "bonds": "brazilian_broken
 MM = 1e3
 
 SCALING_COLUMNS = [
-    "run_id", "rmax_over_rmin", "rmin_m", "rmax_m", "study_rmin_m", "packer", "breaking_rule", "particles", "bonds_initial", "coordination_number",
+    "run_id", "rmax_over_rmin", "rmin_m", "rmax_m", "study_rmin_m", "packer", "engine_model", "breaking_rule", "particles", "bonds_initial", "coordination_number",
     "solid_fraction", "Pmax_N",
     "d_c_m", "d_c_over_D", "Epot_dc_J", "E_bond_dc_J", "sigma_t_Pa", "sigma_t_over_cohesion",
     "bonds_broken_at_dc", "bonds_broken_final", "load_final_over_Pmax", "load_imbalance_at_dc",

@@ -18,6 +18,8 @@ import math
 
 import numpy as np
 
+from analysis.records import engine_model
+
 STUDY_GRAVITY = 9.81e-3  # m/s2: the study's 9.81 in mm/s2
 MM = 1e3                 # m/s2 -> mm/s2
 
@@ -109,6 +111,7 @@ def scenario_summary(record):
     g = a["params"]["gravity"]
     return {
         "scenario": a["params"]["scenario"] if "scenario" in a["params"] else "",
+        "engine_model": engine_model(a, a["params"]),
         "height_m": a["height_m"], "overhang_m": a["overhang_m"], "volume_m3": a["volume_m3"],
         "status": a["status"], "stop_reason": a["stop_reason"],
         "t_crack": a["t_crack"], "t_detach": a["t_detach"], "t_impact": a["t_impact"],

@@ -121,7 +121,7 @@ def impact_table(summaries):
         study = STUDY_CONTACT_S.get(study_key(h), float("nan"))
         study_ff = calving.study_free_fall(h)
         rows.append({
-            "height_m": h, "volume_m3": s.volume_m3, "status": s.status,
+            "height_m": h, "volume_m3": s.volume_m3, "status": s.status, "engine_model": s.engine_model,
             "t_crack_s": s.t_crack, "t_detach_s": s.t_detach, "t_impact_s": s.t_impact,
             "t_free_fall_s": s.t_free_fall,
             "crack_plus_free_fall_s": s.t_crack + s.t_free_fall,

@@ -1,12 +1,15 @@
-"""Every claim's verdict before (grown packer, YADE's force criterion) and after (the study's GenGeo packings).
+"""Every claim's verdict through the project's stages: on our grown packings, on the study's GenGeo packings with
+YADE's own conventions (engine_model yade), and now (the config's engine_model, the study's engine's model: esys).
 
-    python -m analysis.claims_change --before results/tables/grown_packer --after results/tables \
+    python -m analysis.claims_change --stage "grown packer=results/tables/grown_packer" \
+        --stage "YADE model=results/tables/yade_model" --after results/tables --after-label "ESyS model" \
         --tables results/tables
 
-`--before` holds the claims tables of the last study run on our own grown packings (kept as they were
-committed, results/tables/grown_packer/); `--after` the current ones. Rows are matched by scene and
-claim text; a claim present on one side only is listed with an empty other side. A verdict that
-changed is a finding: `changed` says which way.
+Each `--stage` folder holds the claims tables of a finished study as they were committed then (grown_packer/: the
+last run on the grown packings; yade_model/: the last run with engine_model yade, before issue 20); `--after` the
+current ones. Rows are matched by scene and claim text; a claim present on one side only is listed with an empty
+other side. `changed` compares the last stage with now (which way, see ORDER); `why` names, for a claim that moved,
+what changed in its scene between the two (WHY); the numbers that decided are the `ours_*` columns.
 """
 import argparse
 import os
@@ -17,6 +20,21 @@ from analysis.tables import write_table
 
 SCENES = ("uniaxial", "brazilian", "stretching", "calving")
 ORDER = {"not reproduced": 0, "not testable here": 0, "partly reproduced": 1, "reproduced": 2}
+# What the model change (engine_model yade -> esys, yade_scripts/dem/esys_model.py) changed in each scene
+WHY = {
+    "uniaxial": "ESyS's breaking rule with the moments (Fn/Fn0 + Mb/Mb0 + |Fs|/Fs0 + Mt/Mt0 > 1: the peak stress of "
+                "d2260_t07 0.54 x the force-only rule's), its bending moment 0.5 kb theta (the bending share of the "
+                "bond energy falls to ESyS's), its contacts (pi E (R1+R2)/4) and platen contact (pi R E)",
+    "brazilian": "ESyS's plate contact k = pi R normalK (17 x YADE's stiffness from materials: d_c falls to ESyS's), its "
+                 "breaking rule with the moments and bending 0.5 kb theta (Pmax 0.33 x at g200), its contacts; Epot and "
+                 "Gamma from ESyS's energies, whose e_pot_bend is half the stored bending energy (Gamma holds the other "
+                 "half, a few % of W before the first break)",
+    "stretching": "the clamps glued to their walls by ESyS's springs k = pi R normalK and damped like every particle "
+                  "(YADE's were kinematic layers): the weak models' early dynamic peaks",
+    "calving": "the ice bonds with ESyS's beam, bending moment and breaking rule with the moments (weaker: the "
+               "overhang breaks off at release, its break-off delay ~0), the contacts and walls at ESyS's stiffness, "
+               "the water settled with those contacts",
+}
 
 
 def scene_claims(folder, scene):
@@ -37,30 +55,48 @@ def direction(before, after):
     return "closer to the study" if a > b else "further from the study"
 
 
-def compare(before_dir, after_dir):
+def column(label):
+    return label.lower().replace(" ", "_")
+
+
+def compare(stages, after_dir, after_label="now"):
+    """stages: [(label, folder), ...] oldest first; one row per scene and claim."""
+    labels = [label for label, _ in stages] + [after_label]
+    folders = [folder for _, folder in stages] + [after_dir]
     rows = []
     for scene in SCENES:
-        before, after = scene_claims(before_dir, scene), scene_claims(after_dir, scene)
-        merged = before.merge(after, on="claim", how="outer", suffixes=("_grown", "_gengeo"), sort=False).fillna("")
+        merged = None
+        for label, folder in zip(labels, folders):
+            frame = scene_claims(folder, scene).rename(columns={"ours": f"ours_{column(label)}",
+                                                                "verdict": f"verdict_{column(label)}"})
+            merged = frame if merged is None else merged.merge(frame, on="claim", how="outer", sort=False)
+        merged = merged.fillna("")
+        last, now = column(labels[-2]), column(labels[-1])
         for _, r in merged.iterrows():
-            rows.append({"scene": scene, "claim": r["claim"],
-                         "verdict_grown": r["verdict_grown"], "verdict_gengeo": r["verdict_gengeo"],
-                         "changed": direction(r["verdict_grown"], r["verdict_gengeo"]),
-                         "ours_grown": r["ours_grown"], "ours_gengeo": r["ours_gengeo"]})
+            row = {"scene": scene, "claim": r["claim"]}
+            row.update({f"verdict_{column(label)}": r[f"verdict_{column(label)}"] for label in labels})
+            row["changed"] = direction(r[f"verdict_{last}"], r[f"verdict_{now}"])
+            row["why"] = WHY.get(scene, "") if row["changed"] else ""
+            row.update({f"ours_{column(label)}": r[f"ours_{column(label)}"] for label in labels[-2:]})
+            rows.append(row)
     return pd.DataFrame(rows)
 
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.strip().split("\n")[0])
-    parser.add_argument("--before", required=True)
+    parser.add_argument("--stage", action="append", default=[], help="LABEL=FOLDER of an earlier study's claims "
+                        "tables, oldest first")
+    parser.add_argument("--before", help="one earlier folder (label 'before'), for --stage")
     parser.add_argument("--after", required=True)
+    parser.add_argument("--after-label", default="now")
     parser.add_argument("--tables", required=True)
     args = parser.parse_args(argv)
-    frame = compare(args.before, args.after)
+    stages = [tuple(s.split("=", 1)) for s in args.stage] + ([("before", args.before)] if args.before else [])
+    frame = compare(stages, args.after, args.after_label)
     write_table(frame, os.path.join(args.tables, "claims_before_after.csv"),
                 os.path.join(args.tables, "claims_before_after.md"))
     counts = frame["changed"].value_counts().to_dict()
-    print(f"{len(frame)} claims; changed: {counts}")
+    print(f"{len(frame)} claims; changed ({stages[-1][0]} -> {args.after_label}): {counts}")
 
 
 if __name__ == "__main__":

@@ -15,6 +15,9 @@ Which terms a scene records:
 - uniaxial_compression (and the stability sweep, which runs it): every term.
 - brazilian: E_bond (the four bond modes summed), E_contact, E_plate, kinetic; from this version on
   also E_damping, E_friction, E_released. Older records lack them: the terms missing are listed.
+- E_bending (and E_bond) is the bending energy as the run's engine model reports it: with engine_model esys
+  ESyS's e_pot_bend, 0.5 Mb^2/kb, half of what the bending spring stores under ESyS's moment 0.5 kb theta;
+  E_bending_unreported is the other half (0 with engine_model yade; absent from ESyS's own records).
 - stretching and calving: not balanced here. Stretching's viscous drag (LinearDragEngine) and the
   clamps' work are not recorded; calving is loaded by gravity (YADE's gravWork) and its water is
   unbonded: neither record has the columns.
@@ -29,10 +32,11 @@ from analysis.records import read_record
 from yade_scripts.energy_imbalance import relative_imbalance  # the formula the records store
 
 TERMS = {
-    "uniaxial_compression": ["Ek_linear", "Ek_rotational", "E_normal", "E_shear", "E_bending", "E_twisting",
-                             "E_contacts", "E_walls", "E_damping", "E_friction", "E_released", "E_gravity"],
-    "brazilian": ["Ek_linear", "Ek_rotational", "E_bond", "E_contact", "E_plate", "E_damping", "E_friction",
-                  "E_released"],
+    "uniaxial_compression": ["Ek_linear", "Ek_rotational", "E_normal", "E_shear", "E_bending", "E_bending_unreported",
+                             "E_twisting", "E_contacts", "E_walls", "E_damping", "E_friction", "E_released",
+                             "E_gravity"],
+    "brazilian": ["Ek_linear", "Ek_rotational", "E_bond", "E_bending_unreported", "E_contact", "E_plate", "E_damping",
+                  "E_friction", "E_released"],
 }
 
 

@@ -48,3 +48,18 @@ def read_record(path):
         attrs = {k: _decode(v) for k, v in f.attrs.items()}
         datasets = {k: f[k][()] for k in f if k != "series" and isinstance(f[k], h5py.Dataset)}
     return Record(path=path, series=series, attrs=attrs, datasets=datasets)
+
+
+def engine_model(record_or_attrs, params=None):
+    """Which model made a record: 'esys-particle' (ESyS-Particle itself), or the YADE run's `engine_model`
+    ('esys': ESyS's model in YADE; 'yade': YADE's own conventions, also every record made before the key existed)."""
+    attrs = record_or_attrs.attrs if params is None else record_or_attrs
+    params = record_or_attrs.params if params is None else params
+    if attrs.get("engine") == "esys-particle":
+        return "esys-particle"
+    return params.get("engine_model", "yade")
+
+
+def breaking_rule(params):
+    """The rule that broke a YADE run's bonds: ESyS's with engine_model esys, else the run's `criterion`."""
+    return "esys" if params.get("engine_model") == "esys" else params.get("criterion", "yade")

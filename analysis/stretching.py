@@ -17,6 +17,8 @@ import math
 
 import numpy as np
 
+from analysis.records import engine_model
+
 # Thresholds of the classifier (also in config/config.yaml, stretching.classifier, which overrides them).
 CLASSIFIER_DEFAULTS = {
     # Strain window that counts as "one event", as a fraction of the strain at which the plate split.
@@ -170,6 +172,7 @@ def summary(record, thresholds=None):
     labels = fragments(n, record.datasets["bonds"], ~broken_mask)
     _, sizes = np.unique(labels, return_counts=True)
     row = {
+        "engine_model": engine_model(a, p),
         "model": p["model"],
         "normalK": p["normalK"],
         "velocity_mm_s": 1e3 * p["velocity"],

@@ -89,6 +89,7 @@ def young_table(runs, study_young, analysis):
         study_e = float(study_young.loc[model, "macro_young_GPa"]) if twin else np.nan
         c = stretching.wave_speed(young, analysis["density"], row["solid_fraction"])
         rows.append({
+            "engine_model": row.get("engine_model", "yade"),
             "model": model, "normalK": row["normalK"], "normalK_Pa": row["normalK"] * to_pa,
             "E_GPa": young * 1e-9, "E_study_GPa": study_e, "E_over_study": young * 1e-9 / study_e,
             "E_over_normalK": young / (row["normalK"] * to_pa),
@@ -114,6 +115,7 @@ def strength_table(runs, study_strength, young):
         study = study_value(study_strength, row["velocity_mm_s"], row["model"]) if twin else np.nan
         c = speeds.get(row["model"], np.nan)
         rows.append({
+            "engine_model": row.get("engine_model", "yade"),
             "model": row["model"], "normalK": row["normalK"], "velocity_mm_s": row["velocity_mm_s"],
             "v_over_c": 1e-3 * row["velocity_mm_s"] / c,
             "strength_MPa": row["strength_Pa"] * MPA if ok else np.nan,
@@ -143,6 +145,7 @@ def crack_table(runs, study_types):
         study = study if isinstance(study, str) else ""
         ours = row["crack_type"] if ok else "unstable"
         rows.append({
+            "engine_model": row.get("engine_model", "yade"),
             "model": row["model"], "normalK": row["normalK"], "velocity_mm_s": row["velocity_mm_s"],
             "crack_type": ours, "crack_type_study": study,
             "match": ("yes" if ours == study else "no") if study else NO_STUDY,

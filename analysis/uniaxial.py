@@ -19,7 +19,7 @@ import json
 
 import numpy as np
 
-from analysis.records import read_record
+from analysis.records import breaking_rule, engine_model, read_record
 
 FIT_LOW, FIT_HIGH = 0.10, 0.50
 BREAK_START = 0.90
@@ -88,7 +88,8 @@ def analyse(path):
         "cohesion_Pa": p.get("cohesion_Pa"),
         "tan_angle": p.get("tan_angle"),
         "particles": a.get("particles"),
-        "breaking_rule": p.get("criterion", "yade"),
+        "engine_model": engine_model(a, p),
+        "breaking_rule": breaking_rule(p),
         "bonds_initial": a.get("bonds_initial"),
         "steps": a.get("steps"),
         "wall_seconds": a.get("wall_seconds"),

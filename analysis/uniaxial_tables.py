@@ -29,7 +29,7 @@ MPA, GPA = 1e6, 1e9
 NO_STUDY = "no study value"
 ENERGY_KINDS = ("bending", "normal", "shear", "twisting", "kinetic_linear", "kinetic_rotational")
 ENERGY_COLUMNS = (["set_id", "broke", "study_broke", "cohesion_MPa"]
-                  + [f"{p}{k}_pct" for k in ENERGY_KINDS for p in ("", "study_")] + ["verdict"])
+                  + [f"{p}{k}_pct" for k in ENERGY_KINDS for p in ("", "study_")] + ["verdict", "engine_model"])
 
 
 def study_tables(reference):
@@ -101,6 +101,7 @@ def micro_macro_table(results, macro_ref, broke_ref):
             "verdict": outcome_verdict(broke, study_broke),
             "status": r["status"],
             "stop_reason": r["stop_reason"],
+            "engine_model": r.get("engine_model", "yade"),
             "breaking_rule": r["breaking_rule"],
             "particles": r["particles"],
             "steps": r["steps"],
@@ -152,6 +153,7 @@ def energy_table(results, potential_ref, kinetic_ref, twins=None):
             ref = potential_ref if study_key in potential_ref.columns else kinetic_ref
             row[f"study_{name}_pct"] = ref.loc[r["set_id"], study_key] if r["set_id"] in ref.index else np.nan
         row["verdict"] = energy_verdict(row, in_study, ours)
+        row["engine_model"] = r.get("engine_model", "yade")  # the bending share is ESyS's e_pot_bend with esys
         rows.append(row)
     if not any(r["status"] == "ok" and r["broke"] for r in results):
         rows.append({"set_id": "none", "broke": False, "study_broke": None, "cohesion_MPa": np.nan,

@@ -6,6 +6,23 @@ reference_dir: reference          # the study's own tables (CSV), copied from th
 
 scenes: [uniaxial_compression, brazilian, calving, stretching]    # scenes the default target builds
 
+# The DEM model every YADE scene runs (yade_scripts/dem/esys_model.py; docs/engine_comparison.md "The study's model
+# in YADE"). esys: the study's engine's, ESyS-Particle 2.3.5's, read from its source: beam from the centre distance
+# at bonding, bending moment 0.5 kb theta, breaking rule with the moments, contact and wall stiffness, clamps glued by
+# springs. yade: YADE's CohFrictPhys conventions (bending kr theta, `criterion` of each scene, YADE's stiffnesses).
+engine_model: esys
+esys_rule:                        # engine_model esys: how ESyS's rule with the moments is applied (MomentRule)
+  check: scheduled                # scheduled: a bond's moment terms refreshed the sooner the nearer it is to breaking, every
+                                  # step above 1 - margin; every_step: every bond every step (the reference)
+  margin: 0.1                     # scheduled: bonds whose failure index is above 1 - margin are refreshed every step
+  index_growth: 0.02              # scheduled: a bond at index f is refreshed again before f could pass 1 - margin growing by
+                                  # this much per step (docs/engine_comparison.md: the cost and error of the choice) ...
+  index_growth_intact: 0.005      # ... by this much before the first broken bond is found (no load redistributed yet) ...
+  index_growth_near: 0.1          # ... and by this much for `near_steps` steps for the bonds of a broken bond's particles
+  near_steps: 50
+  safety: 2.0                     # ... or by this x the fastest growth of a bond away from breaks measured lately, if faster
+  max_interval: 200               # scheduled: most steps between two refreshes of a bond
+
 yade:
   executable: yade                # Debian's yade 2023.02a
   threads: 1                      # -j1: on 2 cores one thread per run is fastest; runs go in parallel
@@ -279,12 +296,16 @@ engine_comparison:
     - [uniaxial_cylinder, d2260_t04]
     - [uniaxial_cylinder, d940_t11]
     - [uniaxial_ratio10, d2260_t07]   # Rmax/Rmin 10 (6,266 particles)
-    - [uniaxial_ratio10, d2260_t04]   # unbroken: it runs to strain 0.05, about 150,000 steps (the longest job)
     - [uniaxial_ratio10, d940_t11]
+    # [uniaxial_ratio10, d2260_t04] (unbroken, to strain 0.05: 150,705 steps, ESyS 34 min and YADE 22 min on a core
+    # each) is left out of the default for time; its row of 15 Dec 2026 is in docs/engine_comparison.md
   brazilian: [brazilian_g200, brazilian_g500]   # the smallest and the largest Rmax/Rmin of brazilian.packings
   stretching:
     models: [A, D, G]
     velocities: [1.0e-3, 5.0e-3]    # m/s: the calibration pull (macro E, Table 10) and Table 11's first velocity
+  scatter:                          # ESyS on packings of these GenGeo seeds too (the config's own are seed 1): the scatter
+    seeds: [2, 3]                   # between realizations, beside the YADE/ESyS difference; on these packings' cases
+    packings: [uniaxial_cylinder, brazilian_g200, brazilian_g500, stretching_plate]   # (ratio 10: 15 min more, left out)
   esys:
     workers: 1                    # ESyS worker processes (mpirun -np workers+1)
     viscosity: 0.002              # BrittleBeam scenes' LinDampingPrms and RotDampingPrms viscosity (1/s), the study's value

@@ -1,7 +1,7 @@
 $schema: "http://json-schema.org/draft-07/schema#"
 description: Configuration of the brittle-fracture workflow (config/config.yaml and its variants).
 type: object
-required: [results_dir, reference_dir, scenes, yade, gengeo, resources, packings]
+required: [results_dir, reference_dir, scenes, engine_model, esys_rule, yade, gengeo, resources, packings]
 additionalProperties: false
 definitions:
   fraction01: {type: number, exclusiveMinimum: 0, maximum: 1}
@@ -79,6 +79,20 @@ properties:
     type: array
     items: {enum: [uniaxial_compression, brazilian, stretching, calving]}
     uniqueItems: true
+  engine_model: {enum: [esys, yade], description: "the DEM model of every YADE scene: ESyS-Particle's (the study's engine) or YADE's own conventions"}
+  esys_rule:
+    type: object
+    required: [check, margin, index_growth, index_growth_intact, index_growth_near, near_steps, safety, max_interval]
+    additionalProperties: false
+    properties:
+      check: {enum: [scheduled, every_step]}
+      index_growth: {type: number, exclusiveMinimum: 0, maximum: 1, description: "failure-index growth per step a bond's refresh interval allows for"}
+      index_growth_intact: {type: number, exclusiveMinimum: 0, maximum: 1, description: "the same before the first bond breaks"}
+      index_growth_near: {type: number, exclusiveMinimum: 0, maximum: 1, description: "the same for the bonds beside a broken one"}
+      near_steps: {type: integer, minimum: 1, maximum: 100000, description: "steps a broken bond's neighbours keep index_growth_near"}
+      safety: {type: number, minimum: 1, maximum: 100, description: "factor on the measured index growth of bonds away from breaks"}
+      margin: {type: number, minimum: 0, maximum: 1, description: "bonds with a failure index above 1 - margin are refreshed every step"}
+      max_interval: {type: integer, minimum: 1, maximum: 10000, description: steps between refreshes of every bond, at most}
   yade:
     type: object
     required: [executable, threads]
@@ -399,6 +413,13 @@ properties:
         properties:
           models: {type: array, items: {type: string}, uniqueItems: true, description: Table 10 model names}
           velocities: {type: array, items: {type: number, exclusiveMinimum: 0}, uniqueItems: true, description: m/s each clamp}
+      scatter:
+        type: object
+        additionalProperties: false
+        required: [seeds, packings]
+        properties:
+          seeds: {type: array, uniqueItems: true, items: {type: integer, minimum: 0}, description: "GenGeo seeds of ESyS's extra runs (the scatter between realizations)"}
+          packings: {type: array, uniqueItems: true, items: {type: string}, description: "the cases on these packings get the extra seeds"}
       esys:
         type: object
         additionalProperties: false

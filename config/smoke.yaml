@@ -71,6 +71,7 @@ engine_comparison:                # ESyS beside YADE on the smoke packings (test
   compression: [[uniaxial_cylinder, d2260_t07]]
   brazilian: [brazilian_g333]
   stretching: {models: [G], velocities: [1.0e-3, 5.0e-2]}
+  scatter: {seeds: [2], packings: [brazilian_g333]}   # one other seed of the disc: the scatter columns are filled
   esys: {workers: 1, viscosity: 0.002, static_mu: 0.6, timeout_minutes: 5,
          stretching: {bond_scaling: true, mass: density, clamp_k_factor: 1.0}}
 

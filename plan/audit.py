@@ -9,23 +9,41 @@ from plan.packings import packing_file
 from plan.scenes import SCENES
 
 
-def claims_pairs(config):
-    """(the grown packer's claims table, today's) of every enabled scene with a claims table that the last run on the
-    grown packings also made (kept in tables/grown_packer/)."""
+# Earlier studies whose claims tables are kept as they were committed (results/tables/<folder>/), oldest first: the
+# last run on our grown packings, and the last on GenGeo's with YADE's own conventions (engine_model yade, issue 20).
+CLAIMS_STAGES = (("grown packer", "grown_packer"), ("YADE model", "yade_model"))
+MODEL_LABELS = {"esys": "ESyS model", "yade": "YADE model now"}
+
+
+def claims_stages(config):
+    """[(label, folder)] of the kept stages that hold at least one claims table."""
+    return [(label, results(config, "tables", folder)) for label, folder in CLAIMS_STAGES
+            if any(before for before, _ in claims_pairs(config, folder))]
+
+
+def claims_pairs(config, folder="grown_packer"):
+    """(the kept stage's claims table, today's) of every enabled scene with a claims table that stage also made."""
     pairs = []
     for scene, module in SCENES.items():
         if scene not in config["scenes"]:
             continue
         for path in module.outputs(config):
-            before = results(config, "tables", "grown_packer", os.path.basename(path))
+            before = results(config, "tables", folder, os.path.basename(path))
             if path.endswith("_claims.csv") and os.path.exists(before):
                 pairs.append((before, path))
     return pairs
 
 
+def claims_inputs(config):
+    """Every kept stage's claims tables and today's (the inputs of rule claims_before_after)."""
+    kept = [before for _, folder in CLAIMS_STAGES for before, _ in claims_pairs(config, folder)]
+    now = sorted({after for _, folder in CLAIMS_STAGES for _, after in claims_pairs(config, folder)})
+    return kept, now
+
+
 def outputs(config):
     out = [table(config, "study_settings_audit", ext) for ext in ("csv", "md")]
-    if claims_pairs(config):  # the verdicts before (grown packer) and after (GenGeo)
+    if claims_stages(config):  # the verdicts through the kept stages and now
         out += [table(config, "claims_before_after", ext) for ext in ("csv", "md")]
     return out
 

@@ -1,7 +1,7 @@
 """The Brazilian disc test (study Section 4.3, Table 8): one run per disc packing of `brazilian.packings`, the set
 of Rmin at fixed Rmax. A run's id is its packing's name.
 """
-from plan.config import enabled, figure, results, table
+from plan.config import enabled, engine_model_params, figure, results, table
 
 NAME = "brazilian"
 PREFIX = "brazilian"
@@ -34,6 +34,7 @@ def run_params(config, run_id):
         "radius_range": config["packings"][run_id]["radius_range"],
         "seed": config["packings"][run_id]["seed"],
     })
+    params.update(engine_model_params(config))
     return params
 
 

@@ -1,7 +1,7 @@
 """Glacier calving (study Section 5, Appendix B, Tables 13-15): one run per scenario (fall height x overhang), on the
 ice slab and the water settled once in its tank (rule calving_settle). A run's id is `h<height>_L<overhang>`.
 """
-from plan.config import enabled, figure, results, table
+from plan.config import enabled, engine_model_params, figure, results, table
 from plan.packings import packing_id
 
 NAME = "calving"
@@ -43,6 +43,7 @@ def run_params(config, run_id):
     params = {k: section[k] for k in RUN_KEYS}
     params.update({"scenario": run_id, "height_m": height, "overhang_m": overhang,
                    "seed": config["packings"][section["ice_packing"]]["seed"]})
+    params.update(engine_model_params(config))
     return params
 
 
@@ -64,6 +65,7 @@ def settle_params(config):
         "wall_young_Pa": section["wall_young_Pa"],
         "dt_fraction": section["dt_fraction"],
         "seed": config["packings"][section["water_packing"]]["seed"],
+        "engine_model": config["engine_model"],   # the calving scene's contacts (docs/calving.md)
     })
     return params
 

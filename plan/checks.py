@@ -391,6 +391,12 @@ def engine_problems(config):
         if "stretching" in scenes and config["stretching"]["calibration_velocity"] not in stretch.get("velocities", []):
             problems.append("config key 'engine_comparison.stretching.velocities' must hold stretching.calibration_velocity "
                             "(the pull that gives macro E)")
+    compared = ({p for p, _ in engine.get("compression", [])} | set(engine.get("brazilian", []))
+                | ({config["stretching"]["packing"]} if stretch.get("models") and "stretching" in config else set()))
+    for k, name in enumerate((engine.get("scatter") or {}).get("packings", [])):
+        if name not in compared:
+            problems.append(f"config key 'engine_comparison.scatter.packings[{k}]': {name!r} is not a packing the "
+                            f"comparison runs ESyS on (one of {sorted(compared)})")
     return problems
 
 

@@ -40,11 +40,12 @@ def packing_file(config, name, ext="h5"):
 
 
 def specs(config):
-    """packing id -> resolved spec of every packing a rule may make: the config's and the ladder rungs' own."""
-    from plan import ladder
+    """packing id -> resolved spec of every packing a rule may make: the config's, the ladder rungs' and the engine
+    comparison's other seeds."""
+    from plan import engine_comparison, ladder
 
     out = {packing_id(config, spec): resolved(config, spec) for spec in config["packings"].values()}
-    for spec in ladder.packing_specs(config):
+    for spec in ladder.packing_specs(config) + engine_comparison.packing_specs(config):
         out[packing_id(config, spec)] = spec
     return out
 

@@ -1,7 +1,7 @@
 """Uniaxial stretching (study Section 4.4, Tables 9-12): every model of Table 10 (normalK in the study's units) at the
 calibration velocity and at each stretching velocity. A run's id is `<model>_v<velocity in mm/s>`, e.g. `G_v5`.
 """
-from plan.config import ConfigError, enabled, figure, results, table
+from plan.config import ConfigError, enabled, engine_model_params, figure, results, table
 
 NAME = "stretching"
 PREFIX = "stretching"
@@ -77,6 +77,7 @@ def params_for(config, model, velocity, rotations=False):
         "rotations": bool(rotations),
         "seed": config["packings"][section["packing"]]["seed"],
     })
+    params.update(engine_model_params(config))
     return params
 
 

@@ -7,7 +7,7 @@ import os
 
 import pandas as pd
 
-from plan.config import ConfigError, enabled, figure, in_root, results, table
+from plan.config import ConfigError, enabled, engine_model_params, figure, in_root, results, table
 
 NAME = "uniaxial_compression"
 PREFIX = "uniaxial"            # of its tables: results/tables/uniaxial_*.csv
@@ -90,6 +90,7 @@ def run_params(config, run_id, material=None, packing=None):
     params = {k: section[k] for k in RUN_KEYS}
     params.update(material if material is not None else set_material(config, run_id))
     params.update({"set_id": run_id, "seed": config["packings"][packing or section["packing"]]["seed"]})
+    params.update(engine_model_params(config))
     return params
 
 

@@ -62,23 +62,24 @@ rule leave_out_savings:
 
 
 rule claims_before_after:
-    # Every claim's verdict on our grown packings (the last such run, kept in tables/grown_packer/) beside
-    # its verdict on the study's GenGeo packings (issue 11): a verdict that flips is a finding.
+    # Every claim's verdict through the kept stages (the grown packings; GenGeo's with YADE's own conventions, kept in
+    # tables/grown_packer/ and tables/yade_model/) beside today's (issues 11, 20): a verdict that moves is a finding.
     input:
-        before=[before for before, _ in audit.claims_pairs(config)],
-        after=[after for _, after in audit.claims_pairs(config)],
+        before=lambda wildcards: audit.claims_inputs(config)[0],
+        after=lambda wildcards: audit.claims_inputs(config)[1],
         code="analysis/claims_change.py",
     output:
         table=f"{RESULTS}/tables/claims_before_after.csv",
         md=f"{RESULTS}/tables/claims_before_after.md",
     params:
         python=PYTHON,
-        before=lambda wildcards, input: os.path.dirname(input.before[0]),
+        stages=lambda wildcards: " ".join(f"--stage '{label}={folder}'" for label, folder in audit.claims_stages(config)),
         after=lambda wildcards, input: os.path.dirname(input.after[0]),
+        label=lambda wildcards: audit.MODEL_LABELS[config["engine_model"]],
     log:
         f"{RESULTS}/logs/claims_before_after.log",
     resources:
         **resources_for("tables"),
     shell:
-        "{params.python} -m analysis.claims_change --before {params.before} --after {params.after}"
+        "{params.python} -m analysis.claims_change {params.stages} --after {params.after} --after-label {params.label:q}"
         " --tables {params.after} > {log} 2>&1"

@@ -165,7 +165,8 @@ def get_esys_brazilian_params(wildcards):
 
 def get_esys_stretching_params(wildcards):
     require("engine_comparison", config)
-    return to_json(engine_comparison.stretching_params(config, f"{wildcards.model}_v{wildcards.vlabel}"))
+    return to_json(engine_comparison.stretching_params(config, f"{wildcards.model}_v{wildcards.vlabel}",
+                                                       wildcards.seed_tag))
 
 
 # ------------------------------------------------------------------------------------------------

@@ -1,6 +1,6 @@
-# The study's own engine beside YADE (issue 12): ESyS-Particle 2.3.5 runs of the compression, Brazilian and
-# stretching scenes on the same GenGeo packings (.geo) and parameters as the YADE runs, one table with the
-# study's, ESyS's and YADE's numbers.
+# The study's own engine beside YADE (issues 12, 20): ESyS-Particle 2.3.5 runs of the compression, Brazilian and
+# stretching scenes on the same GenGeo packings (.geo) and parameters as the YADE runs, and on packings of other seeds
+# (`<packing>@s<seed>`, ESyS's scatter between realizations), one table with the study's, ESyS's and YADE's numbers.
 # `snakemake engine_comparison` (not in the default target; README gives its time).
 # Cases, parameters and records: plan/engine_comparison.py; checks: plan/checks.py (engine_problems).
 
@@ -10,8 +10,8 @@ if not TABLES_ONLY:
     rule esys_uniaxial_compression_run:
         # One compression set in ESyS-Particle 2.3.5 on a GenGeo cylinder's .geo (esys_scripts/uniaxial_compression.py).
         input:
-            packing=lambda wildcards: packing_file(wildcards.packing),
-            geo=lambda wildcards: packing_file(wildcards.packing, "geo"),
+            packing=lambda wildcards: engine_comparison.packing_file(config, wildcards.packing),
+            geo=lambda wildcards: engine_comparison.packing_file(config, wildcards.packing, "geo"),
             scene="esys_scripts/uniaxial_compression.py",
             shared=ESYS_SHARED,
         output:
@@ -36,8 +36,8 @@ if not TABLES_ONLY:
     rule esys_brazilian_run:
         # One Brazilian disc in ESyS-Particle 2.3.5 on the GenGeo disc's .geo (esys_scripts/brazilian.py).
         input:
-            packing=lambda wildcards: packing_file(wildcards.packing),
-            geo=lambda wildcards: packing_file(wildcards.packing, "geo"),
+            packing=lambda wildcards: engine_comparison.packing_file(config, wildcards.packing),
+            geo=lambda wildcards: engine_comparison.packing_file(config, wildcards.packing, "geo"),
             scene="esys_scripts/brazilian.py",
             shared=ESYS_SHARED,
         output:
@@ -59,24 +59,26 @@ if not TABLES_ONLY:
 
 
     rule esys_stretching_run:
-        # One stretching model at one clamp velocity in ESyS-Particle 2.3.5 on the GenGeo plate's .geo.
+        # One stretching model at one clamp velocity in ESyS-Particle 2.3.5 on the GenGeo plate's .geo (seed_tag '':
+        # the plate of the config; '@s<seed>': its twin of another seed).
         input:
-            packing=lambda wildcards: packing_file(config["stretching"]["packing"]),
-            geo=lambda wildcards: packing_file(config["stretching"]["packing"], "geo"),
+            packing=lambda wildcards: engine_comparison.plate_file(config, wildcards.seed_tag),
+            geo=lambda wildcards: engine_comparison.plate_file(config, wildcards.seed_tag, "geo"),
             scene="esys_scripts/stretching.py",
             shared=ESYS_SHARED,
         output:
-            record=f"{RESULTS}/runs/esys/stretching/{{model}}_v{{vlabel}}.h5",
+            record=f"{RESULTS}/runs/esys/stretching/{{model}}_v{{vlabel}}{{seed_tag}}.h5",
         params:
             run=get_esys_stretching_params,
             **ESYS_LAUNCH_PARAMS,
         log:
-            f"{RESULTS}/logs/esys/stretching/{{model}}_v{{vlabel}}.log",
+            f"{RESULTS}/logs/esys/stretching/{{model}}_v{{vlabel}}{{seed_tag}}.log",
         benchmark:
-            f"{RESULTS}/benchmarks/esys/stretching/{{model}}_v{{vlabel}}.tsv"
+            f"{RESULTS}/benchmarks/esys/stretching/{{model}}_v{{vlabel}}{{seed_tag}}.tsv"
         wildcard_constraints:
             model="[A-Za-z0-9]+",
             vlabel="[0-9.]+",
+            seed_tag="(@s[0-9]+)?",
         threads: lambda wildcards: engine_comparison.esys(config)["workers"]
         resources:
             **resources_for("stretching_run"),
@@ -94,6 +96,7 @@ rule engine_comparison_table:
         brazilian_yade=engine_comparison.brazilian_records(config, "yade"),
         stretching_esys=engine_comparison.stretching_records(config, "esys"),
         stretching_yade=engine_comparison.stretching_records(config, "yade"),
+        scatter=engine_comparison.scatter_files(config),
         study=reference_files(config, "table2_uniaxial_micro_macro_940.csv", "table4_uniaxial_micro_macro_2260.csv",
                                     "table6_uniaxial_potential_energy_shares.csv",
                                     "table7_uniaxial_kinetic_energy_shares.csv",
@@ -109,6 +112,7 @@ rule engine_comparison_table:
         reference=lambda wildcards, input: os.path.dirname(input.study[0]),
         cases=lambda wildcards: json.dumps(engine_comparison.case_table(config)),
         young_fit=lambda wildcards: json.dumps(config["stretching"]["young_fit"]),
+        scatter=lambda wildcards: json.dumps(engine_comparison.scatter_records(config)),
         opt=lambda wildcards, input: " ".join(
             f"--{key.replace('_', '-')} " + " ".join(getattr(input, key))
             for key in ("esys", "yade", "brazilian_esys", "brazilian_yade", "stretching_esys", "stretching_yade")
@@ -121,7 +125,8 @@ rule engine_comparison_table:
         **resources_for("tables"),
     shell:
         "{params.python} -m analysis.engine_comparison {params.opt}"
-        " --cases {params.cases:q} --young-fit {params.young_fit:q} --reference {params.reference}"
+        " --cases {params.cases:q} --young-fit {params.young_fit:q} --scatter {params.scatter:q}"
+        " --reference {params.reference}"
         " --csv {output.table} --md {output.table_md} > {log} 2>&1"
 
 

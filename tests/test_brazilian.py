@@ -107,14 +107,20 @@ def test_smoke_discs_split(brazilian_smoke):
         # the load drops after Pmax: the disc has split
         assert s.load.iloc[-1] < rec.params["stop_drop_fraction"] * pmax
         assert s.bonds_broken.iloc[-1] > s.bonds_broken.iloc[k] >= 0
-        assert s.bonds_broken.iloc[-1] >= 0.1 * rec.attrs["bonds_initial"]
+        # along the loading diameter: a split, not a crushing (ESyS's model breaks 3-26 % of the smoke discs' bonds,
+        # YADE's own 10 % or more)
+        assert s.bonds_broken.iloc[-1] >= 0.02 * rec.attrs["bonds_initial"]
+        assert brazilian.analyse(rec.path)["breaks_in_band"] > brazilian.band_area_fraction()
         # every broken bond counted was also located (nucleation and the picture use them)
         assert len(rec.datasets["breaks"]) == s.bonds_broken.iloc[-1]
         assert rec.datasets["broken_per_particle"].sum() == 2 * s.bonds_broken.iloc[-1]
-        # quasi-static loading: just before the first break both plates carry the same load within 10 %
-        last_intact = s[s.bonds_broken == 0].iloc[-1]
-        assert last_intact.load > 0.2 * pmax
-        assert abs(last_intact.load_lower - last_intact.load) < 0.1 * last_intact.load
+        # quasi-static loading: before the first break both plates carry the same load on average within 10 % (one
+        # record is no measure with ESyS's plates, 17 x stiffer than YADE's from materials: their contacts chatter)
+        intact = s[s.bonds_broken == 0]
+        assert intact.load.iloc[-1] > 0.2 * pmax
+        loaded = intact[intact.displacement > 0.25 * intact.displacement.iloc[-1]]
+        assert len(loaded) >= 5
+        assert loaded.load_lower.mean() == pytest.approx(loaded.load.mean(), rel=0.10)
         # the time step obeys every bound it was checked against
         bound = min(rec.attrs["dt_bound_eq21"], rec.attrs["dt_bound_pwave"], rec.attrs["dt_bound_network"])
         assert rec.attrs["dt"] <= bound * (1 + 1e-12)
@@ -126,11 +132,17 @@ def test_smoke_gamma_near_zero_in_the_elastic_start(brazilian_smoke):
         assert np.allclose(s.Gamma, s.W_external - s.Ekin - s.Epot, rtol=1e-9, atol=1e-15)
         intact = s[s.bonds_broken == 0]
         assert len(intact) >= 10
-        # before the first break the work of the plate is all in kinetic and elastic energy: |Gamma|
-        # stays below 1 % of the work done by the end of that elastic start
-        assert np.all(np.abs(intact.Gamma) <= 0.01 * intact.W_external.iloc[-1])
-        # the elastic start stores work: W grows and Epot carries most of it
-        assert intact.Epot.iloc[-1] > 0.9 * intact.W_external.iloc[-1] > 0
+        # before the first break the work of the plate is all in kinetic and elastic energy: |Gamma| stays below
+        # 1 % of the work done by the end of that elastic start, once the bending energy ESyS's e_pot_bend leaves out
+        # (engine_model esys: half the stored one) is counted; without it, it would not
+        stored = intact.Gamma - intact.E_bending_unreported
+        assert np.all(np.abs(stored) <= 0.01 * intact.W_external.iloc[-1])
+        if rec.attrs.get("engine_model") == "esys":
+            assert np.abs(intact.Gamma).max() > 0.01 * intact.W_external.iloc[-1]
+        # the elastic start stores work: W grows and the elastic energy carries most of it (0.89-0.93 of W on the
+        # smoke discs with ESyS's model; the rest is kinetic, the stiff plates' contacts ring)
+        elastic = intact.Epot.iloc[-1] + intact.E_bending_unreported.iloc[-1]
+        assert elastic > 0.8 * intact.W_external.iloc[-1] > 0
         # breaking transfers energy out of the elastic store: Gamma at the end is a sizeable share of W
         assert s.Gamma.iloc[-1] > 0.1 * s.W_external.iloc[-1]
 

@@ -17,6 +17,7 @@ from analysis.cost.check import measured
 from analysis.cost.model import GenGeoModel, packing_count, packing_of
 from analysis.cost.scenes import CostModel, scene_of
 from plan import config as plan_config, packings
+from conftest import snakemake
 from tests.test_tables_without_yade import _path_without_yade
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -124,13 +125,18 @@ def test_a_runtime_below_the_longest_job_is_warned_for_every_scene(tmp_path):
     assert "cannot resume after a timeout" in out  # stretching and calving have no checkpoints
 
 
-def test_smoke_prediction_against_the_smoke_run(smoke_results, tmp_path):
+def test_smoke_prediction_against_the_smoke_run(tmp_path):
     """The estimate of the smoke study (before any run: packings counted, not read) against its real jobs'
-    CPU seconds (the session's smoke run, 2 jobs at a time). Stated factor: each simulating job within 3 x,
-    their total within 1.6 x (analysis/cost/estimate_check.yaml checks the 30 % target one job at a time)."""
+    CPU seconds (a smoke run of its own, 2 jobs at a time). Stated factor: each simulating job within 3 x,
+    their total within 1.6 x (analysis/cost/estimate_check.yaml checks the 30 % target one job at a time).
+    The cost model's throughput (analysis/cost/data/throughput.csv) was measured on YADE's own model, so the smoke
+    run here is engine_model yade; ESyS's model costs more per step and takes fewer steps to failure
+    (analysis/cost/bench_moment_rule.py; README, "The study's model in YADE")."""
+    results = tmp_path / "results"
     cfg = tmp_path / "case.yaml"
-    cfg.write_text(f"results_dir: {smoke_results}\n")
+    cfg.write_text(f"results_dir: {results}\nengine_model: yade\n")
     configfiles = ["config/smoke.yaml", str(cfg)]
+    snakemake("--profile", "profiles/default", "--cores", "2", "--configfile", *configfiles)
     model = CostModel(configfiles, use_files=False)
     pairs = []
     for job in estimate.planned_jobs(configfiles, forceall=True):

@@ -211,7 +211,16 @@ def test_smoke_esys_brazilian(smoke_engine):
     assert record.attrs["stop_reason"].startswith("failure") and r["bonds_broken_final"] > 0
     assert r["breaks_in_band"] > brazilian.band_area_fraction(), r["breaks_in_band"]
     table = _table(results)
-    assert set(table[table.set_id == "brazilian"].quantity) >= {"Pmax (N)", "d_c / D"}
+    disc = table[table.set_id == "brazilian"]
+    assert set(disc.quantity) >= {"Pmax (N)", "d_c / D"}
+    # YADE on the study's model beside ESyS, with ESyS's scatter over two GenGeo seeds (config/smoke.yaml: seed 2)
+    assert set(table.yade_model) == {"esys"}
+    pmax = disc[disc.quantity == "Pmax (N)"].iloc[0]
+    esys_pmax = float(pmax.esys)   # the column holds the outcome rows' True/False too
+    assert pmax.esys_seeds == 2 and pmax.esys_seed_min <= esys_pmax <= pmax.esys_seed_max and pmax.esys_scatter > 0
+    assert pmax.parity.startswith(("agree", "differ")), pmax.parity
+    seed_record = read_record(str(results / "runs" / "esys" / "brazilian" / "brazilian_g333@s2.h5"))
+    assert seed_record.params["seed"] == 2 and seed_record.attrs["particles"] != record.attrs["particles"]
 
 
 def test_smoke_esys_stretching(smoke_engine):

@@ -63,7 +63,9 @@ def test_committed_tables_give_steps_for_every_scene(tmp_path):
     rows = saving[saving.item.str.startswith("steps after the stop criterion")]
     assert set(rows.scene) >= {"brazilian", "stretching", "calving"}
     for _, r in rows.iterrows():
-        assert r.steps_saving_pct == pytest.approx(100 * (1 - r.steps / r.steps_to_end), rel=1e-3, abs=0.01)
+        # 4 significant digits in the CSV: steps_to_end to 5e-4, the percentage to 100 x 5e-4 x steps/steps_to_end
+        assert r.steps_saving_pct == pytest.approx(100 * (1 - r.steps / r.steps_to_end), rel=1e-3,
+                                                   abs=max(0.01, 0.05 * r.steps / r.steps_to_end))
 
 
 def test_gravity_switch_acts_on_the_compression_scene(tmp_path, smoke_results):

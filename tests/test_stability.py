@@ -9,9 +9,10 @@ import pytest
 import yaml
 
 from plan.checks import ConfigError, eq21_bound, pwave_bound, validate_config
+from plan.config import engine_model_params
 from analysis.energy_balance import TERMS, balance, record_balance
 from analysis.records import read_record
-from conftest import ROOT, run_yade, run_yade_json, snakemake
+from conftest import ROOT, default_config, run_yade, run_yade_json, snakemake
 
 SCENE = os.path.join(ROOT, "yade_scripts", "uniaxial_compression.py")
 PLANNED = 3000
@@ -35,11 +36,13 @@ def config():
 
 def run_params(dt_fraction, allow, **extra):
     """Compression-scene params of a stiff, undamped sweep run (as rules/stability.smk builds them)."""
-    p = {"set_id": "test", "density": 2260.0, "young_Pa": 1e12, "poisson": 0.25, "cohesion_Pa": 1e10,
+    # cohesion/E 0.1: no bond breaks within the planned steps (ESyS's rule broke C/E 0.01 at 1,769 of them)
+    p = {"set_id": "test", "density": 2260.0, "young_Pa": 1e12, "poisson": 0.25, "cohesion_Pa": 1e11,
          "tan_angle": 1.0, "friction": 0.4, "damping": 0.0, "dt_fraction": dt_fraction, "allow_dt_above_bound": allow,
          "network_bound": False, "velocity_over_c": 2e-4, "velocity_per_strength": 0.1, "ramp_transits": 5,
          "records_per_transit": 4, "strain_cap": 0.05, "stop_drop_fraction": 0.3, "bond_detection_factor": 1.05,
          "criterion": "yade", "eq17_every": 10, "max_steps": PLANNED, "seed": 3}
+    p.update(engine_model_params(default_config()))   # the workflow's model (engine_model and ESyS's rule)
     p.update(extra)
     return json.dumps(p)
 

@@ -222,9 +222,11 @@ def test_smoke_plates_split_and_get_a_crack_type(stretching_smoke):
             assert s.connected.iloc[-1] == 0.0 or "stress below" in rec.attrs["stop_reason"]
         assert 0 < s.bonds_broken.sum() == (rec.datasets["bond_break_time"] >= 0).sum()
         assert s.bonds_intact.iloc[-1] == rec.attrs["bonds_initial"] - s.bonds_broken.sum()
-        # the stress rose and came down again after the peak
+        # the stress rose and came down again after the peak: below half of it with kinematic clamps; ESyS's spring
+        # clamps (engine_model esys) still drag the halves after the split, so the fall is slower
         k = int(s.stress.values.argmax())
-        assert 0 < k < len(s) - 1 and s.stress.iloc[-1] < 0.5 * s.stress.iloc[k]
+        drop = 0.5 if rec.attrs.get("clamps", "kinematic") == "kinematic" else 0.9
+        assert 0 < k < len(s) - 1 and s.stress.iloc[-1] < drop * s.stress.iloc[k]
         # the time step obeys the bounds it was checked against and the strain resolution
         bound = min(rec.attrs["dt_bound_eq21"], rec.attrs["dt_bound_pwave"], rec.attrs["dt_bound_network_nrot"])
         assert rec.attrs["dt"] <= rec.attrs["dt_fraction"] * bound * (1 + 1e-12)

@@ -24,13 +24,13 @@ import time
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
-from dem.bond_book import BondBook  # noqa: E402
-from dem.bonding import bond_packing, is_bond  # noqa: E402
-from dem.breakage import esys_params  # noqa: E402
+from dem.bonding import bonded_network, is_bond  # noqa: E402
 from dem.checkpoint import Checkpoint  # noqa: E402
 from dem.cli import parse_args  # noqa: E402
 from dem.energies import WallWork, energy_balance, kinetic_energies, wall_contact_energy  # noqa: E402
 from dem.engines import add_python_engine, cohesive_engines  # noqa: E402
+from dem.esys_model import (contact_young, fix_wall_contacts, preset_wall_contacts, wall_k_per_radius,  # noqa: E402
+                            wall_young)
 from dem.loading import VelocityRamp  # noqa: E402
 from dem.log import log  # noqa: E402
 from dem.materials import cohesive_material, wall_material  # noqa: E402
@@ -59,8 +59,14 @@ timestep = choose_time_step(rho, E, radii.min(), radii.max(), p["dt_fraction"], 
 O.dt = timestep["dt"]
 
 # --- scene: bonded disc between two frictionless plates ------------------------------------------
-bonded = O.materials.append(cohesive_material(E, nu, rho, p["friction"]))
-plates = O.materials.append(wall_material(p["plate_young_factor"] * E, label="plates"))
+# engine_model esys: contacts as ESyS's; its plate contacts k = pi R normalK (normalK = plate_young_factor x E)
+# are preset for the particles the plates can reach before the displacement cap (dem.esys_model)
+model = p["engine_model"]
+plate_normal_k = p["plate_young_factor"] * E
+particle_young = contact_young(E, model)
+plate_young, plate_exact = wall_young(plate_normal_k, particle_young, model, fallback=plate_normal_k)
+bonded = O.materials.append(cohesive_material(particle_young, nu, rho, p["friction"]))
+plates = O.materials.append(wall_material(plate_young, label="plates"))
 for c, r in zip(centres, radii):
     O.bodies.append(utils.sphere(tuple(c), float(r), material=bonded))
 n_particles = len(radii)
@@ -69,12 +75,18 @@ top = O.bodies.append(utils.wall((0, y_high, 0), axis=1, sense=-1, material=plat
 O.engines = cohesive_engines(p["bond_detection_factor"], p["damping"],
                                  extra_bound=[Bo1_Wall_Aabb()], extra_geom=[Ig2_Wall_Sphere_ScGeom()])
 O.trackEnergy = True
-esys = esys_params(p)  # ESyS's beta1, beta2, truncated (criterion esys)
-bonds_initial = bond_packing(E, nu, p["cohesion_Pa"], p["tan_angle"], p["criterion"],
-                             packer_bond_pairs(args.packing, range(n_particles)), esys["esys_truncated"])
-timestep = apply_network_bound(timestep)
-book = BondBook(E, nu, p["cohesion_Pa"], p["tan_angle"], p["friction"], p["criterion"], **esys)
-book.install_check(p)  # eq17, esys: the rule from Python every eq17_every / esys_every steps
+bonds_initial, book, rule = bonded_network(p, E, nu, p["cohesion_Pa"], p["tan_angle"], p["friction"],
+                                           packer_bond_pairs(args.packing, range(n_particles)))
+preset = 0
+if model == "esys" and not plate_exact:
+    reach = p["displacement_cap"] * diameter + 2.0 * radii.max()
+    preset = (preset_wall_contacts(bottom, [k for k in range(n_particles) if centres[k, 1] - radii[k] < y_low + reach],
+                                   plate_normal_k)
+              + preset_wall_contacts(top, [k for k in range(n_particles) if centres[k, 1] + radii[k] > y_high - reach],
+                                     plate_normal_k))
+plate_contacts_fixed = {"count": 0}
+timestep = apply_network_bound(timestep, wall_k_per_radius=wall_k_per_radius(plate_young, particle_young,
+                                                                             plate_normal_k, model))
 
 wave_speed = math.sqrt(E / rho)
 speed = p["velocity_over_c"] * wave_speed
@@ -113,6 +125,8 @@ def sample():
         find_breaks(displacement)
     kinetic = kinetic_energies()
     e_bond = energies["E_normal"] + energies["E_shear"] + energies["E_bending"] + energies["E_twisting"]
+    if preset:  # plate contacts YADE made outside the preset band since the last record
+        plate_contacts_fixed["count"] += fix_wall_contacts((bottom, top), plate_normal_k)
     e_plate = wall_contact_energy((bottom, top))
     row = {
         "step": O.iter, "time": O.time,
@@ -121,13 +135,15 @@ def sample():
         "load_lower": -O.forces.f(bottom)[1],
         "bonds_broken": bonds_initial - energies["bonds_intact"],
         "Ek_linear": kinetic["Ek_linear"], "Ek_rotational": kinetic["Ek_rotational"],
-        "E_bond": e_bond, "E_contact": energies["E_contacts"], "E_plate": e_plate,
+        "E_bond": e_bond, "E_bending_unreported": energies["E_bending_unreported"],
+        "E_contact": energies["E_contacts"], "E_plate": e_plate,
         "W_external": work.update(),
         # energy balance (analysis/energy_balance.py): W = kinetic + E_bond + E_contact + E_plate + these
         "E_damping": O.energy["nonviscDamp"] if "nonviscDamp" in O.energy.keys() else 0.0,
         "E_friction": O.energy["shearDissip"] if "shearDissip" in O.energy.keys() else 0.0,
         "E_released": energies["E_released"],
     }
+    # Gamma as the study's (from the energies ESyS reports: with engine_model esys it holds E_bending_unreported)
     row["Gamma"] = row["W_external"] - (row["Ek_linear"] + row["Ek_rotational"] + e_bond
                                         + row["E_contact"] + e_plate)
     record.add(**row)
@@ -135,10 +151,13 @@ def sample():
 
 
 record = Record(["step", "time", "displacement", "load", "load_lower", "bonds_broken", "Ek_linear",
-                     "Ek_rotational", "E_bond", "E_contact", "E_plate", "W_external", "Gamma", "E_damping",
+                     "Ek_rotational", "E_bond", "E_bending_unreported", "E_contact", "E_plate", "W_external", "Gamma",
+                     "E_damping",
                      "E_friction", "E_released"])
 volume = math.pi * disc_radius ** 2 * thickness
-watchdog = Watchdog(speed, energy_floor=0.5 * E * volume * 1e-12)
+# Energy floor: the elastic energy of the disc at a strain of 1e-5, far below any load's before the first break (1e-6
+# tripped on a 300-particle disc of ESyS's stiff plates: 2.7e-9 J of kinetic energy before the plate had done work)
+watchdog = Watchdog(speed, energy_floor=0.5 * E * volume * 1e-10)
 strength = PeakDrop(p["stop_drop_fraction"])
 ramp_displacement = 0.5 * speed * ramp_time
 cap = p["displacement_cap"] * diameter
@@ -147,19 +166,25 @@ stops = [
     lambda s: strength.check(s["load"]) if s["displacement"] > ramp_displacement else None,
     lambda s: f"displacement cap {p['displacement_cap']} D" if s["displacement"] >= cap else None,
 ]
-log(f"brazilian {p['run_id']}: {n_particles} particles, {bonds_initial} bonds, D={diameter:.4g} m, "
+log(f"brazilian {p['run_id']} ({model} model, {preset} plate contacts preset): {n_particles} particles, "
+    f"{bonds_initial} bonds, D={diameter:.4g} m, "
         f"t={thickness:.4g} m, " + describe_time_step(timestep)
         + f", v={speed:.3e} m/s (v/c={p['velocity_over_c']}), record every {record_every} steps")
 # Checkpoint and resume (config yade.checkpoint_minutes, off by default): the YADE scene and the Python state.
 checkpoint = Checkpoint(args.out, args.checkpoint_minutes, p, inputs=[args.packing], started=wall_start,
                             objects={"record": record, "book": book, "work": work, "strength": strength,
-                                     "ramp": ramp, "track": track})
+                                     "ramp": ramp, "track": track, **({"esys_rule": rule} if rule else {})})
 checkpoint.restore()
 reason, steps = run_until(record_every, sample, stops, p["max_steps"], checkpoint=checkpoint)
 status = "unstable" if reason.startswith("unstable") else "ok"
 final = np.array([np.array(O.bodies[k].state.pos) - centre for k in range(n_particles)])
 record.write(args.out, provenance(p, timestep, {
     "scene": "brazilian",
+    "engine_model": model,
+    "plate_normal_k": plate_normal_k,
+    "plate_contacts_preset": preset,
+    "plate_contacts_fixed_at_records": plate_contacts_fixed["count"],
+    **(rule.provenance() if rule else {}),
     "status": status,
     "stop_reason": reason,
     "steps": steps,
@@ -179,8 +204,8 @@ record.write(args.out, provenance(p, timestep, {
     "wave_transit_time": transit,
     "ramp_time": ramp_time,
     "record_every": record_every,
-    **energy_balance(record, terms=("Ek_linear", "Ek_rotational", "E_bond", "E_contact", "E_plate", "E_damping",
-                                        "E_friction", "E_released")),
+    **energy_balance(record, terms=("Ek_linear", "Ek_rotational", "E_bond", "E_bending_unreported", "E_contact",
+                                    "E_plate", "E_damping", "E_friction", "E_released")),
     **checkpoint.provenance(),
 }), extra_datasets={
     "breaks": np.array(track["breaks"], dtype=float).reshape(-1, 5),

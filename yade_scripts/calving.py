@@ -14,8 +14,9 @@ water surface (the study's GenGeo script is the 10 m case: ledge at y = 10, wate
 Planar model: one layer of spheres in the mid-plane z = 1 m of the 2 m deep model, z translation and
 x, y rotations blocked (the front/back walls of the study then never touch a particle and are left out).
 
-Sequence: water settled beforehand (calving_settle.py, cached); ice bonded with the beam law (Eq. 17-19
-imposed on CohFrictPhys, bond_packing); preload: under gravity, with the overhang resting on a
+Sequence: water settled beforehand (calving_settle.py, cached); ice bonded with the beam law of the run's
+`engine_model` (esys: ESyS's beam, moments and breaking rule; yade: Eq. 17-19 and YADE's force criterion;
+dem.bonding.bonded_network), contacts and walls at that model's stiffness; preload: under gravity, with the overhang resting on a
 temporary continuation of the ledge and local damping `preload.damping`, until everything is at rest;
 release (time origin of the record): the support is removed and damping set to `damping` (0: the
 study's viscous damping 0.002 1/s is negligible), so the overhang breaks off under its own weight
@@ -33,8 +34,8 @@ import time
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
-from dem.bond_book import BondBook  # noqa: E402
-from dem.bonding import bond_packing, is_bond  # noqa: E402
+from dem.bonding import bonded_network, is_bond  # noqa: E402
+from dem.esys_model import contact_young, wall_k_per_radius, wall_young  # noqa: E402
 from dem.cli import parse_args  # noqa: E402
 from dem.engines import cohesive_engines  # noqa: E402
 from dem.log import log  # noqa: E402
@@ -71,11 +72,16 @@ ice_rows = np.flatnonzero(keep)  # packing rows of the ice kept in this scenario
 ice_c, ice_r = ice_c[keep], ice_r[keep]
 
 E_ice, nu = ice_p["young_Pa"], ice_p["poisson"]
-ice_mat = O.materials.append(cohesive_material(E_ice, nu, ice_p["density"], ice_p["friction"], label="ice"))
-water_mat = O.materials.append(FrictMat(young=water_p["young_Pa"], poisson=water_p["ks_over_kn"],
+# engine_model esys: contacts and wall contacts as ESyS's (dem.esys_model; walls' normalK = wall_young_Pa)
+model = p["engine_model"]
+ice_mat = O.materials.append(cohesive_material(contact_young(E_ice, model), nu, ice_p["density"], ice_p["friction"],
+                                               label="ice"))
+water_mat = O.materials.append(FrictMat(young=contact_young(water_p["young_Pa"], model), poisson=water_p["ks_over_kn"],
                                         density=water_p["density"], frictionAngle=math.atan(water_p["friction"]),
                                         label="water"))
-wall_mat = O.materials.append(wall_material(p["wall_young_Pa"]))
+wall_young_, walls_exact = wall_young(p["wall_young_Pa"], contact_young(min(E_ice, water_p["young_Pa"]), model), model,
+                                      fallback=p["wall_young_Pa"])
+wall_mat = O.materials.append(wall_material(wall_young_))
 
 
 def planar_sphere(c, r, mat):
@@ -128,9 +134,11 @@ timestep["dt_material"] = "ice" if ts_ice["dt"] <= ts_water["dt"] else "water"
 timestep["dt_water"] = ts_water["dt"]
 timestep["dt_ice"] = ts_ice["dt"]
 O.dt = timestep["dt"]
-bonds_initial = bond_packing(E_ice, nu, ice_p["cohesion_Pa"], ice_p["tan_angle"], "yade",
-                             packer_bond_pairs(args.ice, ice_body_of_row))
-timestep = apply_network_bound(timestep, p["allow_dt_above_bound"])
+bonds_initial, _, rule = bonded_network(dict(p, criterion="yade"), E_ice, nu, ice_p["cohesion_Pa"], ice_p["tan_angle"],
+                                        ice_p["friction"], packer_bond_pairs(args.ice, ice_body_of_row))
+timestep = apply_network_bound(timestep, p["allow_dt_above_bound"],
+                               wall_k_per_radius=wall_k_per_radius(wall_young_, contact_young(E_ice, model),
+                                                                   p["wall_young_Pa"], model))
 bond_list = [i for i in O.interactions if is_bond(i)]
 # Rattlers of the packing (ice particles without a single bond) are not part of the glacier: removed.
 bonded_ids = {i.id1 for i in bond_list} | {i.id2 for i in bond_list}
@@ -332,6 +340,9 @@ t_free = math.sqrt(2 * p["height_m"] / gravity)
 receiver_table = [{k: (list(v) if isinstance(v, tuple) else v) for k, v in d.items()} for d in defs]
 record.write(args.out, provenance(p, timestep, {
     "scene": "calving",
+    "engine_model": model,
+    "wall_contact_k_exact": int(walls_exact),
+    **(rule.provenance() if rule else {}),
     "status": status,
     "stop_reason": reason,
     "steps": steps,

@@ -22,6 +22,7 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
 from dem.cli import parse_args  # noqa: E402
 from dem.log import log  # noqa: E402
+from dem.esys_model import contact_young, wall_young  # noqa: E402
 from dem.materials import wall_material  # noqa: E402
 from dem.packing_input import load_packing  # noqa: E402
 from dem.provenance import provenance  # noqa: E402
@@ -51,9 +52,12 @@ def main():
     g = p["tank"]
     lx, ly, lz = packing["dims"]
     shift = np.array([g["left_wall_x"], g["tank_bottom_y"], 0.0])
-    water = O.materials.append(FrictMat(young=p["young_Pa"], poisson=p["ks_over_kn"], density=p["density"],
+    # the contacts of the calving scene's model (dem.esys_model), so that the water settles as it will be loaded
+    model = p.get("engine_model", "yade")
+    young = contact_young(p["young_Pa"], model)
+    water = O.materials.append(FrictMat(young=young, poisson=p["ks_over_kn"], density=p["density"],
                                         frictionAngle=math.atan(p["friction"]), label="water"))
-    walls = O.materials.append(wall_material(p["wall_young_Pa"]))
+    walls = O.materials.append(wall_material(wall_young(p["wall_young_Pa"], young, model, p["wall_young_Pa"])[0]))
     ids = []
     for c, r in zip(centres, radii):
         b = utils.sphere(tuple(c + shift), float(r), material=water)

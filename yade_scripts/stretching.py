@@ -3,8 +3,11 @@
     yade -n -j1 -x yade_scripts/stretching.py --packing P.h5 --params RUN.json --out R.h5
 
 The plate (packing box lx x ly x lz) is pulled along y: the particles touching the faces y = 0 and
-y = ly are the clamps, moved kinematically at -v and +v (each clamp at the velocity v, ramped over
-`ramp_time_s`). Bonds are the study's NRotBondPrms (one normal spring per bonded pair, stiffness
+y = ly are the clamps, pulled at -v and +v (each clamp at the velocity v, ramped over `ramp_time_s`):
+engine_model yade moves them kinematically; esys glues each to a moving wall by ESyS's spring (NRotBondedWallPrms,
+k = pi R normalK in x, y, z: dem.esys_model.clamp_springs, the walls' anchors moved kinematically), and the clamp
+particles are free otherwise (drag included, as ESyS's). Bonds are the study's NRotBondPrms (one normal spring per
+bonded pair, stiffness
 normalK (R1+R2)/4, broken when d - (R1+R2) > breakDistance (R1+R2); `nrot_bond_packing`),
 rotations are blocked and the moment law is off (`rotations: true` runs the rotational law instead,
 for the benchmark only). Unbonded particles touch frictionally (mu = `friction`); the study's
@@ -26,6 +29,7 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
 from dem.cli import parse_args  # noqa: E402
 from dem.engines import add_python_engine, cohesive_engines, viscous_drag_engines  # noqa: E402
+from dem.esys_model import ESYS, clamp_springs  # noqa: E402
 from dem.log import log  # noqa: E402
 from dem.nrot import nrot_bond_packing, nrot_material, nrot_network_time_step  # noqa: E402
 from dem.packing_input import load_packing, packer_bond_pairs  # noqa: E402
@@ -61,9 +65,16 @@ bottom = [i for i in range(n) if centres[i, 1] - radii[i] < y_low + gap]
 top = [i for i in range(n) if centres[i, 1] + radii[i] > y_high - gap]
 bottom_set, top_set = set(bottom), set(top)
 clamped = bottom_set | top_set
-for i in clamped:
-    O.bodies[i].dynamic = False  # kinematic: NewtonIntegrator moves it with the velocity we set
-free = [i for i in range(n) if i not in clamped]
+spring_clamps = p["engine_model"] == ESYS
+if spring_clamps:   # each clamp particle glued to an anchor of its wall; the anchors move (kinematic)
+    O.engines[1].avoidSelfInteractionMask = 2
+    moved = {"bottom": clamp_springs(bottom, -1.0, normal_k, mat), "top": clamp_springs(top, 1.0, normal_k, mat)}
+    free = list(range(n))
+else:
+    for i in clamped:
+        O.bodies[i].dynamic = False  # kinematic: NewtonIntegrator moves it with the velocity we set
+    moved = {"bottom": bottom, "top": top}
+    free = [i for i in range(n) if i not in clamped]
 if not rotations:
     for i in free:
         O.bodies[i].state.blockedDOFs = "XYZ"  # no rotational degrees of freedom (NRot)
@@ -97,7 +108,7 @@ class ClampRamp:
         if self.done:
             return
         factor = min(1.0, O.time / self.ramp_time) if self.ramp_time > 0 else 1.0
-        for ids, sign in ((bottom, -1.0), (top, 1.0)):
+        for ids, sign in ((moved["bottom"], -1.0), (moved["top"], 1.0)):
             vel = Vector3(0, sign * speed * factor, 0)
             for i in ids:
                 O.bodies[i].state.vel = vel
@@ -118,7 +129,7 @@ area = lx * lz
 bond_index = {pair: k for k, pair in enumerate(pairs)}
 break_time = np.full(len(pairs), -1.0)
 break_strain = np.full(len(pairs), np.nan)
-y_top0, y_bottom0 = O.bodies[top[0]].state.pos[1], O.bodies[bottom[0]].state.pos[1]
+y_top0, y_bottom0 = O.bodies[moved["top"][0]].state.pos[1], O.bodies[moved["bottom"][0]].state.pos[1]
 record = Record(["step", "time", "strain", "stress", "Ek_linear", "E_bonds", "bonds_intact",
                      "bonds_broken", "connected", "W_external", "E_drag"])
 work = {"W": 0.0, "E_drag": 0.0, "f": (0.0, 0.0), "y": (y_bottom0, y_top0), "t": 0.0, "drag_power": 0.0}
@@ -131,20 +142,20 @@ def sample():
     intact, e_bonds = set(), 0.0
     for i in O.interactions:  # every interaction here is CohFrictPhys (one material, no walls)
         ph = i.phys
-        if ph.cohesionBroken:  # a frictional contact, not a bond
+        if ph.cohesionBroken or i.id2 >= n:  # a frictional contact, or a clamp's spring to its anchor
             continue
         intact.add((i.id1, i.id2))
         e_bonds += ph.normalForce.squaredNorm() / ph.kn
     e_bonds *= 0.5  # ESyS getPotentialEnergy of a bond: F^2/(2k)
-    f_bottom = sum(O.forces.f(i)[1] for i in bottom)
-    f_top = sum(O.forces.f(i)[1] for i in top)
-    y_b, y_t = O.bodies[bottom[0]].state.pos[1], O.bodies[top[0]].state.pos[1]
+    f_bottom = sum(O.forces.f(i)[1] for i in moved["bottom"])
+    f_top = sum(O.forces.f(i)[1] for i in moved["top"])
+    y_b, y_t = O.bodies[moved["bottom"][0]].state.pos[1], O.bodies[moved["top"][0]].state.pos[1]
     strain = ((y_t - y_top0) - (y_b - y_bottom0)) / ly
     # work of the clamps on the plate (trapezoidal between records)
     work["W"] -= (0.5 * (f_bottom + work["f"][0]) * (y_b - work["y"][0])
                   + 0.5 * (f_top + work["f"][1]) * (y_t - work["y"][1]))
     # translational kinetic energy of the free particles (rotations are blocked or, with the
-    # rotational law, not part of the study's record); utils.kineticEnergy skips the kinematic clamps
+    # rotational law, not part of the study's record); utils.kineticEnergy skips the kinematic clamps (anchors)
     ek = utils.kineticEnergy() - (sum(0.5 * inertia * w.squaredNorm() for inertia, w in
                                       ((O.bodies[i].state.inertia[0], O.bodies[i].state.angVel) for i in free))
                                   if rotations else 0.0)
@@ -184,7 +195,8 @@ if p["calibration"]:
     stops.append(calibration_stop)
 record_every = max(1, int(round(p["record_strain"] * ly / (2.0 * speed) / O.dt)))
 wave_speed_bond = math.sqrt(normal_k / rho)
-log(f"stretching: {n} particles, {len(pairs)} bonds, clamps {len(bottom)}+{len(top)}, "
+log(f"stretching ({p['engine_model']} model, {'spring' if spring_clamps else 'kinematic'} clamps): {n} particles, "
+    f"{len(pairs)} bonds, clamps {len(bottom)}+{len(top)}, "
         + f"dt={O.dt:.3e} s limited by {timestep['dt_limited_by']} (stable {timestep['dt_stable']:.3e}: Eq.21 "
         f"{timestep['dt_bound_eq21']:.3e}, P-wave {timestep['dt_bound_pwave']:.3e}, network "
         f"{timestep['dt_bound_network_nrot']:.3e}; resolution {timestep['dt_resolution']:.3e})"
@@ -196,6 +208,8 @@ run_seconds, cpu_seconds = time.time() - run_start, time.process_time() - cpu_st
 status = "unstable" if reason.startswith("unstable") else "ok"
 record.write(args.out, provenance(p, timestep, {
     "scene": "stretching",
+    "engine_model": p["engine_model"],
+    "clamps": "springs k = pi R normalK to moving anchors (ESyS NRotBondedWallPrms)" if spring_clamps else "kinematic",
     "status": status,
     "stop_reason": reason,
     "steps": steps,

@@ -23,11 +23,10 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
-from dem.bond_book import BondBook  # noqa: E402
-from dem.bonding import bond_packing  # noqa: E402
-from dem.breakage import esys_params  # noqa: E402
+from dem.bonding import bonded_network  # noqa: E402
 from dem.checkpoint import Checkpoint  # noqa: E402
 from dem.cli import parse_args  # noqa: E402
+from dem.esys_model import contact_young, wall_k_per_radius, wall_young  # noqa: E402
 from dem.energies import ENERGY_TERMS, WallWork, energy_balance, gravity_energy, kinetic_energies, wall_contact_energy  # noqa: E402
 from dem.engines import add_python_engine, cohesive_engines  # noqa: E402
 from dem.loading import VelocityRamp  # noqa: E402
@@ -56,8 +55,12 @@ timestep = choose_time_step(rho, E, radii.min(), radii.max(), p["dt_fraction"], 
 O.dt = timestep["dt"]
 
 # --- scene: bonded spheres between two frictionless platens --------------------------------------
-bonded = O.materials.append(cohesive_material(E, nu, rho, p["friction"]))
-walls = O.materials.append(wall_material(E))
+# engine_model esys: contacts and platen contacts as ESyS's (platen normalK = E: k = pi R E, dem.esys_model)
+model = p["engine_model"]
+particle_young = contact_young(E, model)
+platen_young, platen_exact = wall_young(E, particle_young, model, fallback=E)
+bonded = O.materials.append(cohesive_material(particle_young, nu, rho, p["friction"]))
+walls = O.materials.append(wall_material(platen_young))
 for c, r in zip(centres, radii):
     O.bodies.append(utils.sphere(tuple(c), float(r), material=bonded))
 bottom = O.bodies.append(utils.wall((0, 0, z_low), axis=2, sense=1, material=walls))
@@ -67,16 +70,14 @@ O.engines = cohesive_engines(p["bond_detection_factor"], p["damping"],
 if p.get("gravity", 0.0):  # left out (a laboratory test); only analysis/cost/leave_out_savings.py switches it on
     O.engines[-1].gravity = (0, 0, -float(p["gravity"]))
 O.trackEnergy = True
-esys = esys_params(p)  # ESyS's beta1, beta2, truncated (criterion esys)
-bonds_initial = bond_packing(E, nu, p["cohesion_Pa"], p["tan_angle"], p["criterion"],
-                             packer_bond_pairs(args.packing, range(len(radii))), esys["esys_truncated"])
+bonds_initial, book, rule = bonded_network(p, E, nu, p["cohesion_Pa"], p["tan_angle"], p["friction"],
+                                           packer_bond_pairs(args.packing, range(len(radii))))
 if p.get("network_bound", True):
-    timestep = apply_network_bound(timestep)
+    timestep = apply_network_bound(timestep, wall_k_per_radius=wall_k_per_radius(platen_young, particle_young, E,
+                                                                                 model))
 else:  # stability sweep: keep dt = dt_fraction x min(Eq. 21, P-wave); record the network's bound
     timestep["dt_bound_network"] = network_time_step()
     timestep["dt_limited_by"] = "eq21" if timestep["dt_bound_eq21"] <= timestep["dt_bound_pwave"] else "pwave"
-book = BondBook(E, nu, p["cohesion_Pa"], p["tan_angle"], p["friction"], p["criterion"], **esys)
-book.install_check(p)  # eq17, esys: the rule from Python every eq17_every / esys_every steps
 
 wave_speed = math.sqrt(E / rho)
 velocity_over_c = min(p["velocity_over_c"], p["velocity_per_strength"] * p["cohesion_Pa"] / E)
@@ -109,7 +110,8 @@ def mean_z(ids):
 
 gauge0 = mean_z(upper_gauge) - mean_z(lower_gauge)
 record = Record(["step", "time", "strain_axial", "strain_axial_gauge", "strain_diametral", "stress_axial",
-                     "bonds_intact", "E_normal", "E_shear", "E_bending", "E_twisting", "E_contacts", "Ek_linear",
+                     "bonds_intact", "E_normal", "E_shear", "E_bending", "E_bending_unreported", "E_twisting",
+                     "E_contacts", "Ek_linear",
                      "Ek_rotational", "W_external", "E_damping", "E_friction", "E_walls", "E_released",
                      "E_gravity"])
 work = WallWork([bottom, top])  # work of the platens on the sample (updated by the watchdog too)
@@ -147,11 +149,13 @@ stops = [
     lambda s: strength.check(s["stress_axial"]) if s["strain_axial"] > ramp_strain else None,
     lambda s: f"strain cap {p['strain_cap']}" if s["strain_axial"] >= p["strain_cap"] else None,
 ]
-log(f"uniaxial compression: {len(radii)} particles, {bonds_initial} bonds, " + describe_time_step(timestep)
+log(f"uniaxial compression ({model} model): {len(radii)} particles, {bonds_initial} bonds, "
+    + describe_time_step(timestep)
         + f", v={speed:.3e} m/s (v/c={velocity_over_c:.3g}), record every {record_every} steps")
 # Checkpoint and resume (config yade.checkpoint_minutes, off by default): the YADE scene and the Python state.
 checkpoint = Checkpoint(args.out, args.checkpoint_minutes, p, inputs=[args.packing], started=wall_start,
-                            objects={"record": record, "book": book, "work": work, "strength": strength, "ramp": ramp})
+                            objects={"record": record, "book": book, "work": work, "strength": strength, "ramp": ramp,
+                                     **({"esys_rule": rule} if rule else {})})
 first_step = O.iter  # after bonding (one step): the run's step 0 for the watchdog's steps to detection
 checkpoint.restore()
 loop_start, steps_start = time.time(), O.iter
@@ -162,6 +166,9 @@ peak_index = max(range(len(record.rows)), key=lambda k: record.rows[k][record.co
 peak_time = record.rows[peak_index][record.columns.index("time")]
 record.write(args.out, provenance(p, timestep, {
     "scene": "uniaxial_compression",
+    "engine_model": model,
+    "platen_contact_k_exact": int(platen_exact),
+    **(rule.provenance() if rule else {}),
     "status": status,
     "stop_reason": reason,
     "steps": steps,

@@ -3,6 +3,7 @@
     benchmark          particle-steps per second, recording and criterion overheads (`make bench`)
     bench_esys         ESyS-Particle beside YADE on the same GenGeo cylinder (`make bench`)
     bench_stretching   what leaving out rotations saves in the stretching scene
+    bench_moment_rule  ESyS's breaking rule in YADE (engine_model esys): its cost and error to failure (`make bench`)
     estimate           core-hours, longest job and memory of a config's planned jobs (`make estimate`): the CLI
     scenes             the cost model of one planned job, one per scene (steps to the scene's stop x cost per step)
     model              what the model is made of: measured throughput, time-step bounds, GenGeo counts, finished runs

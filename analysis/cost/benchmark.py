@@ -4,14 +4,17 @@
 
 1. Particle-steps per second of the compression scene at three sizes (one YADE thread), recording
    on (the default records per transit) and off (one record at the end): the recording overhead.
-2. The cost of the criteria checked from Python against YADE's own (recording on): the study's Eq. 17
-   (eq17, every eq17_every steps) and ESyS-Particle's BrittleBeam rule (esys: forces in C++, moment terms
-   from Python every esys_every steps, and every step).
+2. The cost of the criteria checked from Python against YADE's own (recording on), on YADE's conventions
+   (engine_model yade): the study's Eq. 17 (eq17, every eq17_every steps) and ESyS-Particle's BrittleBeam rule
+   (esys: forces in C++, moment terms from Python every esys_every steps, and every step); and the config's
+   engine_model (esys: ESyS's model with its rule scheduled, dem.esys_model.MomentRule) against engine_model yade.
+   The rule's cost and error to failure: analysis/cost/bench_moment_rule.py.
 3. Pipeline overhead of a finished default compression study: job wall time (Snakemake benchmark
    files) minus time inside YADE's stepping loop (records), i.e. start-up, packing load, bonding, I/O.
 Each run stops at a fixed step cap (`--steps`), taken from the sample's elastic start.
-Other scenes add their figures through their own scripts (e.g. analysis/cost/bench_stretching.py); ESyS-Particle
-beside YADE on the same GenGeo cylinder: analysis/cost/bench_esys.py.
+Other scenes add their figures through their own scripts (analysis/cost/bench_stretching.py; ESyS's rule to failure:
+analysis/cost/bench_moment_rule.py); ESyS-Particle beside YADE on the same GenGeo cylinder: analysis/cost/bench_esys.py
+(its own line of `make bench`).
 """
 import argparse
 import glob
@@ -87,24 +90,27 @@ def main():
     with tempfile.TemporaryDirectory() as workdir:
         print("# compression scene, one YADE thread, fixed step cap", args.steps)
         every = scene["esys_every"]
-        print(f"# criteria: eq17 every {scene['eq17_every']} steps, esys every {every} steps and every step; "
-              "cost = time per step against criterion yade with recording on")
+        print(f"# criteria (engine_model yade): eq17 every {scene['eq17_every']} steps, esys every {every} steps and "
+              f"every step; model: engine_model {config['engine_model']} (strong bonds: nothing breaks); cost = time "
+              "per step against engine_model yade, criterion yade, recording on")
         print(f"{'particles':>9} {'steps':>6} {'Mps/s rec on':>13} {'Mps/s rec off':>14} {'rec overhead':>13} "
               f"{'Mps/s eq17':>11} {'eq17 cost':>10} {'Mps/s esys':>11} {'esys cost':>10} {'Mps/s esys@1':>13} "
-              f"{'esys@1 cost':>12}")
+              f"{'esys@1 cost':>12} {'Mps/s model':>12} {'model cost':>11}")
         for radius, height, rmin, rmax in [SIZES[k] for k in args.sizes]:
             path = packing(workdir, radius, height, rmin, rmax)
-            on = run(config, path, workdir, args.steps)
-            off = run(config, path, workdir, args.steps, records_per_transit=1e-6)
-            eq17 = run(config, path, workdir, args.steps, criterion="eq17")
-            esys = run(config, path, workdir, args.steps, criterion="esys")
-            esys1 = run(config, path, workdir, args.steps, criterion="esys", esys_every=1)
+            on = run(config, path, workdir, args.steps, engine_model="yade")
+            off = run(config, path, workdir, args.steps, engine_model="yade", records_per_transit=1e-6)
+            eq17 = run(config, path, workdir, args.steps, engine_model="yade", criterion="eq17")
+            esys = run(config, path, workdir, args.steps, engine_model="yade", criterion="esys")
+            esys1 = run(config, path, workdir, args.steps, engine_model="yade", criterion="esys", esys_every=1)
+            model = run(config, path, workdir, args.steps)  # the config's engine_model
             cost = {name: 100 * (on["Mps_per_s"] / r["Mps_per_s"] - 1) for name, r in
-                    (("eq17", eq17), ("esys", esys), ("esys1", esys1))}
+                    (("eq17", eq17), ("esys", esys), ("esys1", esys1), ("model", model))}
             print(f"{on['particles']:>9} {on['steps']:>6} {on['Mps_per_s']:>13.3f} {off['Mps_per_s']:>14.3f} "
                   f"{100 * (off['Mps_per_s'] / on['Mps_per_s'] - 1):>12.1f}% {eq17['Mps_per_s']:>11.3f} "
                   f"{cost['eq17']:>9.1f}% {esys['Mps_per_s']:>11.3f} {cost['esys']:>9.1f}% "
-                  f"{esys1['Mps_per_s']:>13.3f} {cost['esys1']:>11.1f}%", flush=True)
+                  f"{esys1['Mps_per_s']:>13.3f} {cost['esys1']:>11.1f}% {model['Mps_per_s']:>12.3f} "
+                  f"{cost['model']:>10.1f}%", flush=True)
     overhead = pipeline_overhead(os.path.join(ROOT, config["results_dir"]))
     print("\n# pipeline overhead of the finished default compression study")
     if len(overhead):
@@ -115,7 +121,7 @@ def main():
               f"= {100 * (total_job - total_loop) / total_job:.1f} % ({(total_job - total_loop) / len(overhead):.2f} s per job)")
     else:
         print("no finished compression runs under", config["results_dir"], "- run `make study` first")
-    for extra in ("analysis/cost/bench_stretching.py", "analysis/cost/bench_esys.py"):
+    for extra in ("analysis/cost/bench_stretching.py", "analysis/cost/bench_moment_rule.py"):
         if os.path.exists(os.path.join(ROOT, extra)):
             print(f"\n# {extra}")
             sys.stdout.flush()

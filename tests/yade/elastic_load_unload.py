@@ -60,7 +60,7 @@ period = 2.0 * options["transits"] * transit
 amplitude = 0.5 * options["strain"] * height  # each platen's travel at the peak
 steps = int(round(period / O.dt))
 record_every = max(1, int(round(transit / O.dt / options["records_per_transit"])))
-record = Record(["step", "time", "gap", "bonds_intact", "E_normal", "E_shear", "E_bending", "E_twisting",
+record = Record(["step", "time", "gap", "bonds_intact", "E_normal", "E_shear", "E_bending", "E_bending_unreported", "E_twisting",
                      "E_contacts", "Ek_linear", "Ek_rotational", "W_external", "E_damping", "E_friction", "E_walls",
                      "E_released", "E_gravity"])
 

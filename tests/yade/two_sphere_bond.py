@@ -1,6 +1,6 @@
 """Two bonded spheres loaded in one mode; prints `RESULT {json}` with measured and predicted values.
 
-    yade -n -j1 -x tests/yade/two_sphere_bond.py <mode> <yade|eq17|esys> [break] [key=value ...]
+    yade -n -j1 -x tests/yade/two_sphere_bond.py <mode> <yade|eq17|esys|esys_model|esys_model_every> [break] [key=value ...]
 
 mode: axial, shear, bending, twisting (pure modes), or bending_tension, shear_tension, shear_compression
 (two modes at once, loaded proportionally so that each takes half of ESyS's failure budget; for
@@ -11,7 +11,8 @@ default 20000), reach (give up after reach x break_steps steps; default 3).
 Sphere 1 is fixed; sphere 2 is driven kinematically (its other DOFs blocked except one that the mode
 cannot excite, so that the pair stays dynamic and YADE computes it). Without `break` the stiffness is
 measured after a small imposed displacement/rotation; with `break` the load is increased until the
-bond breaks and the largest load carried is reported.
+bond breaks and the largest load carried is reported. esys_model: engine_model esys (ESyS's beam from d0 with its
+bending moment 0.5 kb theta, its rule applied by MomentRule, scheduled; esys_model_every: every step).
 """
 import json
 import math
@@ -21,9 +22,10 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(sys.argv[0])), "..", "..", "yade_scripts"))
 from dem.beam_law import beam_properties, beam_strengths  # noqa: E402
 from dem.bond_book import BondBook  # noqa: E402
-from dem.bonding import bond_packing  # noqa: E402
+from dem.bonding import bond_packing, bonded_network  # noqa: E402
 from dem.breakage import esys_stresses, esys_thresholds  # noqa: E402
 from dem.engines import cohesive_engines  # noqa: E402
+from dem.esys_model import esys_beam  # noqa: E402
 from dem.materials import cohesive_material  # noqa: E402
 
 mode, criterion = sys.argv[1], sys.argv[2]
@@ -44,12 +46,20 @@ s1 = O.bodies.append(utils.sphere((0, 0, 0), r1, material=mat, fixed=True))
 s2 = O.bodies.append(utils.sphere((d0, 0, 0), r2, material=mat))
 O.engines = cohesive_engines(1.0 + 2.0 * gap + 0.01, 0.0)
 O.dt = 1e-8
-bonds = bond_packing(E, nu, C, tan_angle, criterion)
-book = BondBook(E, nu, C, tan_angle, 0.4, criterion)
-book.install_check({"eq17_every": 1, "esys_every": 1})
-
-beam = beam_properties(E, nu, r1, r2)  # stiffnesses: the YADE beam (R1 + R2), whatever the criterion
-if criterion == "esys":
+esys_model = criterion.startswith("esys_model")
+if esys_model:
+    run = {"engine_model": "esys", "esys_rule": "every_step" if criterion == "esys_model_every" else "scheduled",
+           "esys_rule_margin": 0.1, "esys_rule_index_growth": 0.02, "esys_rule_index_growth_intact": 0.005,
+           "esys_rule_index_growth_near": 0.1, "esys_rule_near_steps": 50, "esys_rule_max_interval": 200,
+           "esys_rule_safety": 2.0}
+    bonds, book, rule = bonded_network(run, E, nu, C, tan_angle, 0.4, None)
+    beam = esys_beam(E, nu, d0)  # the stiffnesses YADE applies: kr = 0.5 kb (ESyS's moment 0.5 kb theta)
+else:
+    bonds = bond_packing(E, nu, C, tan_angle, criterion)
+    book = BondBook(E, nu, C, tan_angle, 0.4, criterion)
+    book.install_check({"eq17_every": 1, "esys_every": 1})
+    beam = beam_properties(E, nu, r1, r2)  # stiffnesses: the YADE beam (R1 + R2), whatever the criterion
+if criterion == "esys" or esys_model:
     esys = esys_thresholds(C, tan_angle, d0)
     strength = {"Fr0": esys["Fn0"], "Fs0": esys["Fs0"], "Mb0": esys["Mb0"], "Mt0": esys["Mt0"]}
 else:
@@ -115,7 +125,7 @@ def load(i):
             "twisting": p.moment_twist.norm()}[load_kind]
 
 
-result = {"mode": mode, "criterion": criterion, "bonds": bonds, "tan_angle": tan_angle, "gap": gap,
+result = {"mode": mode, "criterion": criterion, "bonds": bonds, "tan_angle": tan_angle, "gap": gap, "beam": beam,
           "predicted_strength": predicted, "C_A": strength["Fs0"],
           "normal_adhesion": O.interactions[s1, s2].phys.normalAdhesion}
 if not to_break:
@@ -138,7 +148,7 @@ else:
             broken = True
             break
         value = load(i)
-        if criterion == "esys":  # ESyS's two terms at the last intact state, from the measured loads
+        if criterion == "esys" or esys_model:  # ESyS's two terms at the last intact state, from the measured loads
             p = i.phys
             e = esys_thresholds(C, tan_angle, d0)
             esys_normal, esys_shear = esys_stresses(-p.normalForce.dot(i.geom.normal), p.shearForce.norm(),

@@ -7,7 +7,8 @@ They run inside YADE 2023.02a on Debian's system Python, so only the standard li
     log            progress lines into the run's log
     packing_input  packings written by packing/ (centres, radii, GenGeo's bond list)
     beam_law       the study's beam (BrittleBeamPrms, Eq. 19): stiffnesses and strengths
-    breakage       breaking rules besides YADE's own (Eq. 17) and what a broken bond becomes
+    breakage       breaking rules besides YADE's own (Eq. 17, ESyS's) and what a broken bond becomes
+    esys_model     ESyS-Particle's model in YADE (engine_model esys): beam, moments, MomentRule, contacts, walls, clamps
     materials      CohFrictMat of bonded particles, FrictMat of walls
     engines        engine lists, Python hooks, the study's viscous damping as drag engines
     bonding        bonding a packing and imposing the beam law on every bond

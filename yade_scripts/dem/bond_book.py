@@ -7,6 +7,7 @@ from yade import *  # noqa: F401,F403  (O, CohFrictPhys, engines... live in yade
 from dem.beam_law import beam_properties, beam_strengths
 from dem.breakage import bond_distance, break_bond, eq17_damage, esys_broken, esys_stresses, esys_thresholds
 from dem.engines import add_python_engine
+from dem.esys_model import bending_energies
 
 # criteria whose rule BondBook applies from Python, and the run parameter giving the steps between checks
 PYTHON_CHECKED = {"eq17": "eq17_every", "esys": "esys_every"}
@@ -37,8 +38,11 @@ class BondBook:
     NEAR_THRESHOLD = 0.9  # see _released_at_break
 
     def __init__(self, E, nu, cohesion, tan_angle, friction, criterion, esys_beta1=1.0, esys_beta2=1.0,
-                 esys_truncated=1.0):
+                 esys_truncated=1.0, engine_model="yade"):
         self.E, self.nu, self.cohesion = E, nu, cohesion
+        self.engine_model = engine_model
+        # engine_model esys: ESyS's MomentRule breaks the bonds (in C++, its moment terms refreshed from Python)
+        self.python_checked = criterion in PYTHON_CHECKED and engine_model != "esys"
         self.tan_angle, self.friction, self.criterion = tan_angle, friction, criterion
         self.esys_beta1, self.esys_beta2, self.esys_truncated = esys_beta1, esys_beta2, esys_truncated
         self.initial = None
@@ -106,15 +110,18 @@ class BondBook:
     def update(self):
         """Check every bond once; return intact-bond count and elastic energies (J).
 
-        Bond energies are 0.5 F^2/k per mode over intact bonds; `E_contacts` is the elastic
+        Bond energies are 0.5 F^2/k per mode over intact bonds, as the run's engine model reports them (ESyS's
+        bending energy is half the stored one: dem.esys_model.bending_energies; `E_bending_unreported` is the
+        other half, a term of the energy balance, 0 with engine_model yade); `E_contacts` is the elastic
         energy (normal + shear) of frictional particle contacts; `E_released` the energy released by
         broken bonds so far (see the class). YADE's own normElastEnergy() etc.
         are not used: in 2023.02a they static-cast every contact to CohFrictPhys, so wall contacts
         (FrictPhys) yield garbage bending and twisting energies.
         """
         intact = 0
-        e_normal = e_shear = e_bending = e_twisting = e_contacts = 0.0
-        checked = self.criterion in PYTHON_CHECKED
+        e_normal = e_shear = e_bending = e_bending_stored = e_twisting = e_contacts = 0.0
+        checked = self.python_checked
+        model = self.engine_model
         last, now, former = self.last_energy, {}, {}
         for i in O.interactions:
             p = i.phys
@@ -133,13 +140,13 @@ class BondBook:
             force_n, force_s, moment_b, moment_t = p.normalForce, p.shearForce, p.moment_bending, p.moment_twist
             en = 0.5 * force_n.squaredNorm() / p.kn
             es = 0.5 * force_s.squaredNorm() / p.ks
-            eb = 0.5 * moment_b.squaredNorm() / p.kr
+            eb, eb_stored = bending_energies(moment_b.squaredNorm(), p.kr, model)
             et = 0.5 * moment_t.squaredNorm() / p.ktw
             fn = force_n.dot(i.geom.normal)  # > 0 in compression
             if checked:
                 if self._breaks(i, fn, force_s.norm(), moment_t.norm(), moment_b.norm()):
                     kept = self._retained_after_break(p, fn)
-                    self.released += max(0.0, en + es + eb + et - kept)  # exact: at the break
+                    self.released += max(0.0, en + es + eb_stored + et - kept)  # exact: at the break
                     e_contacts += kept
                     last.pop((i.id1, i.id2), None)
                     break_bond(p, self.friction)
@@ -148,8 +155,9 @@ class BondBook:
             e_normal += en
             e_shear += es
             e_bending += eb
+            e_bending_stored += eb_stored
             e_twisting += et
-            now[(i.id1, i.id2)] = (en + es + eb + et, en, es, eb, et, fn, p.kn, p.ks,
+            now[(i.id1, i.id2)] = (en + es + eb_stored + et, en, es, eb_stored, et, fn, p.kn, p.ks,
                                    p.normalAdhesion, p.shearAdhesion, p.tangensOfFrictionAngle)
         for key, bond in last.items():  # broken by YADE (or erased) since the last call
             if key not in now:
@@ -158,7 +166,8 @@ class BondBook:
         if self.initial is None:
             self.initial = intact
         return {"bonds_intact": intact, "E_normal": e_normal, "E_shear": e_shear, "E_bending": e_bending,
-                "E_twisting": e_twisting, "E_contacts": e_contacts, "E_released": self.released}
+                "E_bending_unreported": e_bending_stored - e_bending, "E_twisting": e_twisting,
+                "E_contacts": e_contacts, "E_released": self.released}
 
     def check_breakage(self):
         """Engine hook: apply the Python-checked rule (eq17, esys) between records (the energies it returns
@@ -168,5 +177,5 @@ class BondBook:
     def install_check(self, p):
         """Add check_breakage to YADE's engine loop every p['eq17_every'] / p['esys_every'] steps when the
         criterion is checked from Python; nothing for 'yade' (C++ only)."""
-        if self.criterion in PYTHON_CHECKED:
+        if self.python_checked:
             add_python_engine("bond_book", self, "check_breakage", int(p[PYTHON_CHECKED[self.criterion]]))

@@ -89,11 +89,11 @@ ESYS_DEFAULTS = {"esys_beta1": 1.0, "esys_beta2": 1.0, "esys_truncated": 1.0}  #
 
 
 def esys_params(p):
-    """beta1, beta2, truncated of ESyS's rule from a run's params: read (and required) with criterion esys,
-    ESyS's defaults otherwise (where nothing uses them)."""
+    """beta1, beta2, truncated of ESyS's rule from a run's params with criterion esys (ESyS's defaults where a scene
+    has no such key, and with any other criterion, where nothing uses them)."""
     if p["criterion"] != "esys":
         return dict(ESYS_DEFAULTS)
-    return {k: float(p[k]) for k in ESYS_DEFAULTS}
+    return {k: float(p.get(k, v)) for k, v in ESYS_DEFAULTS.items()}
 
 
 def bond_distance(r1, r2, unp):

@@ -29,8 +29,9 @@ class Checkpoint:
     The record is still written only once, at the end (Record.write, atomic); `discard()` removes the
     checkpoint after that, so neither a failed nor a resumed job ever touches a finished output.
 
-    objects: name -> object to carry over: a dict (restored in place) or an object with a __dict__
-    (its attributes are restored); their contents must pickle (numbers, lists, dicts, minieigen vectors).
+    objects: name -> object to carry over: a dict (restored in place), an object with checkpoint_state() and
+    restore_state(state) (one that holds YADE objects), or an object with a __dict__ (its attributes are restored);
+    what is saved must pickle (numbers, lists, dicts, minieigen vectors).
     every_minutes <= 0 switches it off: nothing is saved or restored. `started`: the run's start
     (time.time(), default now), so that wall_seconds() counts the set-up of every attempt too.
     """
@@ -84,6 +85,8 @@ class Checkpoint:
             if isinstance(obj, dict):
                 obj.clear()
                 obj.update(state)
+            elif hasattr(obj, "restore_state"):   # an object holding YADE handles (dem.esys_model.MomentRule)
+                obj.restore_state(state)
             else:
                 obj.__dict__.update(state)
         self.resumed_from_step = O.iter
@@ -99,7 +102,8 @@ class Checkpoint:
         with open(scene, "rb") as f:
             blob = {"fingerprint": self.fingerprint, "step": O.iter, "time": O.time, "scene": f.read(),
                     "wall_seconds": self.wall_seconds(),
-                    "objects": {name: dict(obj) if isinstance(obj, dict) else dict(obj.__dict__)
+                    "objects": {name: dict(obj) if isinstance(obj, dict) else
+                                obj.checkpoint_state() if hasattr(obj, "checkpoint_state") else dict(obj.__dict__)
                                 for name, obj in self.objects.items()}}
         os.remove(scene)
         tmp = self.path + ".tmp"

@@ -11,9 +11,10 @@ from yade.minieigenHP import Vector3
 from energy_imbalance import relative_imbalance  # noqa: E402
 
 
-ENERGY_TERMS = ("Ek_linear", "Ek_rotational", "E_normal", "E_shear", "E_bending", "E_twisting", "E_contacts",
-                "E_walls", "E_damping", "E_friction", "E_released", "E_gravity")
-# E_gravity is YADE's gravWork: minus the work gravity has done (0 without gravity).
+ENERGY_TERMS = ("Ek_linear", "Ek_rotational", "E_normal", "E_shear", "E_bending", "E_bending_unreported", "E_twisting",
+                "E_contacts", "E_walls", "E_damping", "E_friction", "E_released", "E_gravity")
+# E_gravity is YADE's gravWork: minus the work gravity has done (0 without gravity). E_bending_unreported: the half
+# of the bending energy ESyS's e_pot_bend leaves out (engine_model esys; dem.esys_model), 0 otherwise.
 
 
 def kinetic_energies():

@@ -27,7 +27,7 @@ def choose_time_step(density, E, rmin, rmax, fraction, allow_above_bound=False):
     }
 
 
-def network_time_step():
+def network_time_step(wall_k_per_radius=0.0):
     """Critical time step of the bonded network as built (call after `bond_packing`).
 
     Central differences are stable for dt < 2/omega_max. omega_max^2 is bounded (Gershgorin) by
@@ -35,6 +35,8 @@ def network_time_step():
     same sum with k = max(kr, ktw) + ks r_i^2 and the moments of inertia for rotations. This bound
     sees the beam stiffnesses actually imposed, which Eq. 21 and the P-wave estimate do not: the beam
     kn = E pi Rb / 2 is about 1.6 x YADE's own contact stiffness, and a particle has many bonds.
+    `wall_k_per_radius` c: a wall contact k = c r (ESyS's pi normalK; the Brazilian plates' is 20 x a bond's kn)
+    is added to every particle's row, as if any particle could touch a wall (a bound, not an estimate).
     """
     rows_t, rows_r = {}, {}
     mass = {}
@@ -56,13 +58,18 @@ def network_time_step():
             k_rot = max(p.kr, p.ktw) + p.ks * r * r
             rows_r[me] = rows_r.get(me, 0.0) + k_rot * (1.0 / inertia[me]
                                                          + 1.0 / math.sqrt(inertia[me] * inertia[other]))
+    if wall_k_per_radius > 0.0:
+        for k in mass:
+            rows_t[k] = rows_t.get(k, 0.0) + wall_k_per_radius * O.bodies[k].shape.radius / mass[k]
     lam = max(list(rows_t.values()) + list(rows_r.values()), default=0.0)
     return 2.0 / math.sqrt(lam) if lam > 0 else float("inf")
 
 
-def apply_network_bound(timestep, allow_above_bound=False):
-    """Lower dt to `dt_fraction` x the network bound where that is the tightest; record it."""
-    timestep["dt_bound_network"] = network_time_step()
+def apply_network_bound(timestep, allow_above_bound=False, wall_k_per_radius=0.0):
+    """Lower dt to `dt_fraction` x the network bound (walls included, see network_time_step) where that is the
+    tightest; record it."""
+    timestep["dt_bound_network"] = network_time_step(wall_k_per_radius)
+    timestep["dt_wall_k_per_radius"] = wall_k_per_radius
     tightest, timestep["dt_limited_by"] = tightest_bound(timestep)
     timestep["dt"] = timestep["dt_fraction"] * tightest
     timestep["dt_rule"] = ("dt = dt_fraction * min(Eq. 21 bound, YADE P-wave estimate, Gershgorin bound of "
