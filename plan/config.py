@@ -83,8 +83,8 @@ def retries(config, rule):
 def engine_model_params(config):
     """The DEM model every YADE run takes (`engine_model`, and with esys how ESyS's rule is applied), flat."""
     rule = config["esys_rule"]
-    return {"engine_model": config["engine_model"], "esys_rule": rule["check"], "esys_rule_index_growth": rule["index_growth"],
-            "esys_rule_index_growth_intact": rule["index_growth_intact"],
+    return {"engine_model": config["engine_model"], "esys_rule": rule["check"],
+            "esys_rule_index_growth": rule["index_growth"], "esys_rule_index_growth_intact": rule["index_growth_intact"],
             "esys_rule_index_growth_near": rule["index_growth_near"], "esys_rule_near_steps": rule["near_steps"],
-            "esys_rule_safety": rule["safety"],
-            "esys_rule_margin": rule["margin"], "esys_rule_max_interval": rule["max_interval"]}
+            "esys_rule_safety": rule["safety"], "esys_rule_margin": rule["margin"],
+            "esys_rule_max_interval": rule["max_interval"]}

@@ -143,7 +143,7 @@ def esys_stretching_record(config, run_id, seed_tag=""):
 
 def scatter_records(config):
     """{kind: [[the other seeds' ESyS records of case 1], ...]} in the order of the cases (kinds: compression,
-    brazilian, stretching), the seed-1 record first."""
+    brazilian, stretching); the seed-1 record is the case's own (compression_records etc.)."""
     plate = config[stretching.NAME]["packing"]
     return {
         "compression": [[esys_compression_record(config, with_seed(p, seed), s) for seed in scatter_seeds(config, p)]

@@ -217,7 +217,9 @@ def test_smoke_esys_brazilian(smoke_engine):
     assert set(table.yade_model) == {"esys"}
     pmax = disc[disc.quantity == "Pmax (N)"].iloc[0]
     esys_pmax = float(pmax.esys)   # the column holds the outcome rows' True/False too
-    assert pmax.esys_seeds == 2 and pmax.esys_seed_min <= esys_pmax <= pmax.esys_seed_max and pmax.esys_scatter > 0
+    # the CSV keeps 4 significant digits: the range by 1e-3
+    assert pmax.esys_seeds == 2 and pmax.esys_scatter > 0
+    assert pmax.esys_seed_min * (1 - 1e-3) <= esys_pmax <= pmax.esys_seed_max * (1 + 1e-3)
     assert pmax.parity.startswith(("agree", "differ")), pmax.parity
     seed_record = read_record(str(results / "runs" / "esys" / "brazilian" / "brazilian_g333@s2.h5"))
     assert seed_record.params["seed"] == 2 and seed_record.attrs["particles"] != record.attrs["particles"]
