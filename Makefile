@@ -18,7 +18,7 @@ CALIBRATION ?= config/calibration_identify.yaml config/calibration_sandstone.yam
 DEBIAN_PACKAGES := yade python3-gengeo esys-particle python3-h5py python3-numpy python3-venv
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: study test bench tables ladder engine calibrate estimate estimate-check lint install clean-runs
+.PHONY: study test bench tables ladder uncertainty engine calibrate estimate estimate-check lint install clean-runs
 
 install: $(VENV)/.installed $(VENV_GL)/.installed .debian-installed
 
@@ -57,6 +57,10 @@ bench: install
 # Error against run time: every scene's resolution ladder (results/tables/error_vs_runtime*.csv, README.md)
 ladder: install
 	$(SNAKEMAKE) --profile profiles/default --configfile $(CONFIG) --cores $(CORES) ladder
+
+# The seed scatter behind every verdict alone (results/tables/seed_scatter.csv; `make study` builds it for the claims)
+uncertainty: install
+	$(SNAKEMAKE) --profile profiles/default --configfile $(CONFIG) --cores $(CORES) uncertainty
 
 # ESyS-Particle 2.3.5 beside YADE (results/tables/engine_comparison.csv|md; docs/engine_comparison.md)
 engine: install

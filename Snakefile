@@ -21,11 +21,13 @@ include: "rules/uniaxial_compression.smk"
 include: "rules/calving.smk"
 include: "rules/brazilian.smk"
 include: "rules/stretching.smk"
+include: "rules/uncertainty.smk"
 include: "rules/ladder.smk"
 include: "rules/audit.smk"
 include: "rules/stability.smk"
 include: "rules/radius_ratio.smk"
 include: "rules/engine_comparison.smk"
+include: "rules/sample_size.smk"  # issue 21 item 4 (uses the ESyS rule above); `snakemake sample_size`
 include: "rules/calibration.smk"
 
 

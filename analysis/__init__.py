@@ -7,14 +7,17 @@ Per scene, one module that reads its records (definitions, fits) and one that ma
     stretching, stretching_tables   stretching: macro E, strength, crack types (Tables 10-12)
     calving, calving_tables      calving: receivers, impact, onsets (Tables 14-15)
     tables                       the CSV and Markdown writers every table goes through
+    claim_stats                  the tests behind the verdicts (curvature, exponent, slope, band), with their power
+    uncertainty                  the seed scatter every verdict carries (SeedScatter) and its table
 Across scenes:
     packings_table               every packing beside the study's count
     radius_ratio                 macro/micro E against Rmax/Rmin
+    sample_size                  macro/micro E against cylinder radius / Rmax, extrapolated to the study's size
     engine_comparison            ESyS-Particle beside YADE on the same packings
     error_vs_runtime             the resolution ladder's errors against run time
     stability_tables, energy_balance   the stability sweep; where the walls' work went
     study_settings_audit         the study's own time steps against its bound
-    claims_change                every verdict before and after a change of the model
+    claims_change                every verdict through the project's stages (model changes, new tests)
     calibration, calibration_spec, calibration_gl   calibration: records side, shared definitions, GrainLearning side
 What runs YADE or ESyS-Particle itself to measure cost (benchmarks, the cost estimate, the leave-out measurement) is
 in analysis/cost/; which runs exist and their parameters, in plan/.

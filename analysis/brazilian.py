@@ -17,6 +17,8 @@ import math
 
 import numpy as np
 
+from analysis.claim_stats import (SEED_SD_FACTOR, band_text, bounded_verdict, curvature,
+                                  curvature_verdict, undecided)
 from analysis.records import breaking_rule, engine_model, read_record
 
 ELASTIC_CHECK = 0.25      # "small displacement": d = 0.25 d_c
@@ -177,8 +179,9 @@ def epot_exponent(s, d_c, lo=0.2, hi=0.8):
 
 
 # ---------------------------------------------------------------------------------------------
-# Claims (Section 4.3.3). Thresholds are fixed here, before any comparison:
-LINEAR_R2 = (0.95, 0.80)        # R^2 for 'reproduced' / 'partly reproduced' of a linear dependence
+# Claims (Section 4.3.3). Thresholds are fixed here, before any comparison; every number a verdict reads carries
+# its uncertainty band (claim_stats.SEED_SD_FACTOR x its seed sd, analysis/uncertainty.py) and a verdict holds only
+# if it holds over the whole band ('undecided (why)' otherwise, claim_stats.bounded_verdict).
 STRONG_PMAX = (1.5, 1.1)        # Pmax(largest Rmax/Rmin) / Pmax(smallest): strong / some dependence
 WEAK_DC = 0.25                  # relative spread (max-min)/mean of d_c that counts as weak
 ELASTIC_GAMMA = (0.02, 0.10)    # |Gamma|/W at 0.25 d_c: near zero / small
@@ -186,6 +189,12 @@ MONOTONE = 0.05                 # largest fall of Gamma below its running maximu
 NONELASTIC = 0.01               # Gamma(d_c)/W(d_c) above which non-elastic transfer is visible
 EXPONENT = ((1.8, 2.2), (1.5, 2.5))
 BAND_SHARE = 0.5                # share of broken bonds in the loading-plane band for a central crack
+STUDY_RANGE = (min(STUDY_RMAX_OVER_RMIN), max(STUDY_RMAX_OVER_RMIN))
+SCENE = "brazilian"             # the scene's name in the seed-scatter table
+CURVATURE_TEST = ("curvature test (claim_stats.curvature): fit {y} = a + b u + c u^2, u = {x} mapped onto [-1, 1] "
+                  "(points weighted by 1/seed sd where measured); not reproduced if c's 95 % interval excludes 0; "
+                  "reproduced only if it holds 0 and excludes the c of {y} = a + b ({x})^0.5 and = a + b ({x})^2 fitted "
+                  "to the same points; else undecided; fewer than 4 runs: not testable here")
 
 
 def _few(n):
@@ -193,20 +202,58 @@ def _few(n):
     return "not applicable (one disc)" if n == 1 else "not testable here"
 
 
-def _linear_verdict(slope, r2, n=3):
-    if n < 2:
-        return _few(n)
-    if not np.isfinite(r2):
-        return "not testable here"
-    if slope > 0 and r2 >= LINEAR_R2[0]:
-        return "reproduced"
-    if slope > 0 and r2 >= LINEAR_R2[1]:
-        return "partly reproduced"
-    return "not reproduced"
+def _empty_scatter():
+    from analysis.uncertainty import SeedScatter
+
+    return SeedScatter()
 
 
-def claims(rows, figures):
-    """Claims table rows (dicts with CLAIM_COLUMNS) from the stable runs' per-run values."""
+def _sds(scatter, quantity, runs):
+    """Each run's seed sd of `quantity` (its own seeds, else its value x the pooled relative sd)."""
+    return np.array([scatter.sd(SCENE, quantity, r["run_id"], r[quantity]) for r in runs], float)
+
+
+def _uncertainty(scatter, quantity, what, without="no band: decided on the values alone"):
+    """What a verdict's band was made from: the seed scatter of `quantity` and `what` was done with it, or
+    `without` when nothing was measured."""
+    text = scatter.text(SCENE, quantity)
+    if not len(scatter) or text.startswith("no seed scatter"):
+        return f"{quantity}: no seed scatter measured (snakemake uncertainty); {without}"
+    return f"{quantity}: {text}; band = {SEED_SD_FACTOR:g} sd; {what}"
+
+
+def _range_texts(g):
+    study = (f"Rmax/Rmin {STUDY_RANGE[0]:.3g}-{STUDY_RANGE[1]:.3g} ({len(STUDY_RMAX_OVER_RMIN)} discs, Rmin 0.1-0.027 "
+             "mm at Rmax 0.2 mm)")
+    if not len(g):
+        return study, "no stable run"
+    ours = f"Rmax/Rmin {g.min():.3g}-{g.max():.3g} ({len(g)} runs)"
+    short = [f"from {g.min():.3g}" if g.min() > STUDY_RANGE[0] * 1.01 else "",
+             f"to {g.max():.3g}" if g.max() < STUDY_RANGE[1] * 0.99 else ""]
+    short = " and ".join(s for s in short if s)
+    return study, ours + (f"; short of the study's range: only {short}" if short else "")
+
+
+def _count_verdict(lo_passes, hi_passes, n, partly_if):
+    """Verdict of 'every run passes' from the runs that pass over their whole band (lo_passes) and those that pass
+    somewhere in it (hi_passes): the verdict must be the same at both ends, else undecided."""
+    def rule(k):
+        return "reproduced" if k == n else "partly reproduced" if partly_if(k) else "not reproduced"
+    lo, hi = rule(lo_passes), rule(hi_passes)
+    if lo == hi:
+        return lo
+    return undecided(f"{hi_passes - lo_passes} of {n} runs within their seed band of the threshold")
+
+
+def _curvature_row(x, y, sigma):
+    curv = curvature(x, y, None if sigma is None or not np.all(np.isfinite(sigma)) else sigma)
+    return curv, curvature_verdict(curv)
+
+
+def claims(rows, figures, scatter=None):
+    """Claims table rows (dicts with CLAIM_COLUMNS) from the stable runs' per-run values; `scatter` is the seed
+    scatter (analysis.uncertainty.SeedScatter; None: nothing measured)."""
+    scatter = _empty_scatter() if scatter is None else scatter
     ok = sorted([r for r in rows if r["status"] == "ok"], key=lambda r: r["rmax_over_rmin"])
     n = len(ok)
     g = np.array([r["rmax_over_rmin"] for r in ok])
@@ -215,114 +262,183 @@ def claims(rows, figures):
     d_c = np.array([r["d_c_m"] for r in ok])
     epot = np.array([r["Epot_dc_J"] for r in ok])
     fig23, fig19, fig22, fig21, fig17 = (figures[k] for k in ("scaling", "load", "gamma", "energies", "disc"))
+    range_study, range_ours = _range_texts(g)
+    ranges = {"range_study": range_study, "range_ours": range_ours}
     out = []
 
     slope, intercept, r2 = linear_fit(inv_rmin, pmax)
+    sd_p = _sds(scatter, "Pmax_N", ok)
+    curv, verdict = _curvature_row(inv_rmin, pmax, sd_p)
     out.append({
         "claim": "Pmax is linear in 1/Rmin at fixed Rmax (Fig. 23)",
         "study": "'almost perfectly linear' (Fig. 23; no numbers printed)",
-        "ours": f"Pmax = {slope:.4g} N m x (1/Rmin) + {intercept:.4g} N, R^2 = {r2:.4f} ({n} runs, "
-                f"Rmax/Rmin {g.min():.3g}-{g.max():.3g})" if n else "no stable run",
-        "verdict": _linear_verdict(slope, r2, n),
-        "note": f"figure {fig23}; reproduced if slope > 0 and R^2 >= {LINEAR_R2[0]}, partly if R^2 >= {LINEAR_R2[1]}",
+        "ours": (f"Pmax = {slope:.4g} N m x (1/Rmin) + {intercept:.4g} N ({n} runs); " + curv.text()) if n >= 2
+        else "no stable run" if n == 0 else "one run",
+        "uncertainty": _uncertainty(scatter, "Pmax_N", "the curvature's interval from each point's seed sd, "
+                                    "widened by the misfit", "the curvature's interval from the residuals alone "
+                                    "(t, n - 3 dof)"),
+        **ranges,
+        "verdict": _few(n) if n < 2 else verdict,
+        "test": CURVATURE_TEST.format(y="Pmax", x="1/Rmin"),
+        "note": f"figure {fig23}; R^2 of the line {r2:.4f} (the former test, R^2 >= 0.95, also passes "
+                "Pmax ~ Rmin^-0.5 and Rmin^-2 on these abscissae)",
     })
+
     ratio = pmax[-1] / pmax[0] if n >= 2 else np.nan
+    rel = np.hypot(sd_p[-1] / pmax[-1], sd_p[0] / pmax[0]) if n >= 2 else np.nan
+    band = SEED_SD_FACTOR * ratio * rel if np.isfinite(rel) else np.nan
     out.append({
         "claim": "Pmax depends strongly on Rmin: discs of smaller particles are stronger (Figs. 19, 23)",
         "study": "'strongly depend', 'significant mechanical strengthening' (no numbers printed)",
-        "ours": f"Pmax(Rmax/Rmin={g[-1]:.3g}) / Pmax(Rmax/Rmin={g[0]:.3g}) = {ratio:.3f}; relative spread "
-                f"{relative_spread(pmax):.3f}" if n >= 2 else "fewer than 2 stable runs",
-        "verdict": (_few(n) if n < 2 else "not testable here" if not np.isfinite(ratio)
-                    else "reproduced" if ratio >= STRONG_PMAX[0]
-                    else "partly reproduced" if ratio >= STRONG_PMAX[1] else "not reproduced"),
-        "note": f"figure {fig19}; reproduced if the ratio >= {STRONG_PMAX[0]}, partly if >= {STRONG_PMAX[1]}",
+        "ours": f"Pmax(Rmax/Rmin={g[-1]:.3g}) / Pmax(Rmax/Rmin={g[0]:.3g}) = {band_text(ratio, band)}; relative "
+                f"spread {relative_spread(pmax):.3f}" if n >= 2 else "fewer than 2 stable runs",
+        "uncertainty": _uncertainty(scatter, "Pmax_N", "the ratio's band from both ends' sd (independent seeds)"),
+        **ranges,
+        "verdict": _few(n) if n < 2 else bounded_verdict(ratio, band, *STRONG_PMAX),
+        "test": f"ratio of the largest to the smallest Rmax/Rmin's Pmax: reproduced if ratio - band >= "
+                f"{STRONG_PMAX[0]}, partly if the band lies in [{STRONG_PMAX[1]}, {STRONG_PMAX[0]}), not reproduced "
+                f"if ratio + band < {STRONG_PMAX[1]}, else undecided",
+        "note": f"figure {fig19}",
     })
+
     spread_dc, spread_p = (relative_spread(d_c), relative_spread(pmax)) if n >= 2 else (np.nan, np.nan)
+    sd_dc = _sds(scatter, "d_c_m", ok)
+    band = (SEED_SD_FACTOR * np.hypot(sd_dc[np.argmax(d_c)], sd_dc[np.argmin(d_c)]) / np.mean(d_c)
+            if n >= 2 else np.nan)
     if n < 2:
         verdict = _few(n)
-    elif not np.isfinite(spread_dc):
-        verdict = "not testable here"
-    elif spread_dc <= WEAK_DC and spread_dc < spread_p:
-        verdict = "reproduced"
-    elif spread_dc <= WEAK_DC:
-        verdict = "partly reproduced"
     else:
-        verdict = "not reproduced"
+        verdict = bounded_verdict(spread_dc, band, WEAK_DC, above=False)
+        if verdict == "reproduced" and not spread_dc < spread_p:
+            verdict = "partly reproduced"
     dc_over_d = [r["d_c_over_D"] for r in ok]
     out.append({
         "claim": "The critical displacement d_c depends only weakly on Rmax/Rmin (Figs. 19, 23)",
         "study": "d_c from about 0.10 to 0.12 mm (relative spread 0.18) on D = 10 mm (d_c/D 0.010-0.012)",
-        "ours": f"d_c/D {min(dc_over_d):.4f}-{max(dc_over_d):.4f}; relative spread {spread_dc:.3f} "
+        "ours": f"d_c/D {min(dc_over_d):.4f}-{max(dc_over_d):.4f}; relative spread {band_text(spread_dc, band)} "
                 f"(Pmax: {spread_p:.3f})" if n >= 2 else "fewer than 2 stable runs",
+        "uncertainty": _uncertainty(scatter, "d_c_m", "the spread's band from the sd of its largest and smallest "
+                                                      "d_c (independent seeds)"),
+        **ranges,
         "verdict": verdict,
-        "note": f"figure {fig23}; reproduced if the spread <= {WEAK_DC} and below Pmax's, partly if only "
-                f"<= {WEAK_DC}",
+        "test": f"relative spread (max - min) / mean of d_c: reproduced if spread + band <= {WEAK_DC} and the spread "
+                f"is below Pmax's, partly if only the first, not reproduced if spread - band > {WEAK_DC}, else "
+                "undecided",
+        "note": f"figure {fig23}",
     })
+
     slope, intercept, r2 = linear_fit(g, epot)
+    sd_e = _sds(scatter, "Epot_dc_J", ok)
+    curv, verdict = _curvature_row(g, epot, sd_e)
     out.append({
         "claim": "The potential energy at d_c is linear in Rmax/Rmin (Fig. 23)",
         "study": "'a quite similar behaviour' to Pmax's almost perfect linearity (no numbers printed)",
-        "ours": f"Epot(d_c) = {slope:.4g} J x Rmax/Rmin + {intercept:.4g} J, R^2 = {r2:.4f} ({n} runs)"
-                if n else "no stable run",
-        "verdict": _linear_verdict(slope, r2, n),
-        "note": f"figure {fig23}; Epot = bonds + particle contacts + plate contacts; thresholds as for Pmax",
+        "ours": (f"Epot(d_c) = {slope:.4g} J x Rmax/Rmin + {intercept:.4g} J ({n} runs); " + curv.text()) if n >= 2
+        else "no stable run" if n == 0 else "one run",
+        "uncertainty": _uncertainty(scatter, "Epot_dc_J", "the curvature's interval from each point's seed sd, "
+                                    "widened by the misfit", "the curvature's interval from the residuals alone "
+                                    "(t, n - 3 dof)"),
+        **ranges,
+        "verdict": _few(n) if n < 2 else verdict,
+        "test": CURVATURE_TEST.format(y="Epot(d_c)", x="Rmax/Rmin"),
+        "note": f"figure {fig23}; Epot = bonds + particle contacts + plate contacts; R^2 of the line {r2:.4f} (the "
+                "former R^2 test could not tell a line from x^0.5 or x^2)",
     })
-    worst = max((r["elastic_gamma_over_W"] for r in ok), default=np.nan)
+
+    elastic = np.array([r["elastic_gamma_over_W"] for r in ok], float)
+    worst_i = int(np.nanargmax(elastic)) if n and np.isfinite(elastic).any() else None
+    worst = elastic[worst_i] if worst_i is not None else np.nan
+    sd_el = _sds(scatter, "elastic_gamma_over_W", ok)
+    band = SEED_SD_FACTOR * sd_el[worst_i] if worst_i is not None else np.nan
     broken = max((r["elastic_bonds_broken"] for r in ok), default=0)
-    if not np.isfinite(worst):
-        verdict = "not testable here"
-    elif worst <= ELASTIC_GAMMA[0] and broken == 0:
-        verdict = "reproduced"
-    elif worst <= ELASTIC_GAMMA[1]:
+    verdict = bounded_verdict(worst, band, ELASTIC_GAMMA[0], ELASTIC_GAMMA[1], above=False)
+    if verdict == "reproduced" and broken > 0:
         verdict = "partly reproduced"
-    else:
-        verdict = "not reproduced"
     out.append({
         "claim": "Elastic regime first: at small displacement the load's work is all stored, Gamma ~ 0, "
                  "no bond breaks (Figs. 20, 22)",
         "study": "'for small, elastic deformations ... Gamma vanishes'; 'no particle bond breaking'",
-        "ours": f"largest |Gamma|/W at d = {ELASTIC_CHECK} d_c over the runs: {worst:.2e}; bonds broken there: "
-                f"at most {broken}",
+        "ours": f"largest |Gamma|/W at d = {ELASTIC_CHECK} d_c over the runs: {band_text(worst, band, '{:.2e}')}; "
+                f"bonds broken there: at most {broken}",
+        "uncertainty": _uncertainty(scatter, "elastic_gamma_over_W", "the band of the worst run"),
+        **ranges,
         "verdict": verdict,
-        "note": f"figure {fig22}; reproduced if |Gamma|/W <= {ELASTIC_GAMMA[0]} and no break, partly if "
-                f"<= {ELASTIC_GAMMA[1]}",
+        "test": f"reproduced if |Gamma|/W + band <= {ELASTIC_GAMMA[0]} and no bond broke, partly if it is "
+                f"<= {ELASTIC_GAMMA[1]} over the whole band (or bonds broke), not reproduced if |Gamma|/W - band > "
+                f"{ELASTIC_GAMMA[1]}, else undecided",
+        "note": f"figure {fig22}",
     })
-    passes = [r for r in ok if r["gamma_dc_over_W"] >= NONELASTIC
-              and r["gamma_drawdown_over_gamma_dc"] <= MONOTONE]
+
+    sd_g = _sds(scatter, "gamma_dc_over_W", ok)
+    sd_dd = _sds(scatter, "gamma_drawdown_over_gamma_dc", ok)
+    per_run = []
+    for r, s1, s2 in zip(ok, sd_g, sd_dd):
+        a = bounded_verdict(r["gamma_dc_over_W"], SEED_SD_FACTOR * s1, NONELASTIC)
+        b = bounded_verdict(r["gamma_drawdown_over_gamma_dc"], SEED_SD_FACTOR * s2, MONOTONE, above=False)
+        per_run.append((a == b == "reproduced",
+                        all(v == "reproduced" or v.startswith("undecided") for v in (a, b))))
+    lo = sum(p for p, _ in per_run)
+    hi = sum(q for _, q in per_run)
     out.append({
         "claim": "Gamma grows monotonically with displacement before failure (non-elastic transfer, Fig. 22)",
         "study": "'At the intermediate loading stage a monotonic increase of Gamma'",
         "ours": "Gamma(d_c)/W(d_c) " + ", ".join(f"{r['gamma_dc_over_W']:.3f}" for r in ok)
                 + "; largest fall below its running maximum / Gamma(d_c) "
                 + ", ".join(f"{r['gamma_drawdown_over_gamma_dc']:.3f}" for r in ok)
-                + f" (Rmax/Rmin ascending); {len(passes)} of {n} runs pass",
-        "verdict": ("not testable here" if n == 0 else "reproduced" if len(passes) == n
-                    else "partly reproduced" if 2 * len(passes) >= n else "not reproduced"),
-        "note": f"figure {fig22}; a run passes if Gamma(d_c)/W(d_c) >= {NONELASTIC} and the fall on "
-                f"[{ELASTIC_CHECK} d_c, d_c] is <= {MONOTONE} Gamma(d_c)",
+                + f" (Rmax/Rmin ascending); {lo} of {n} runs pass over their whole band"
+                + (f", {hi - lo} within their band" if hi > lo else ""),
+        "uncertainty": _uncertainty(scatter, "gamma_dc_over_W", "each run's band")
+                       + "; " + _uncertainty(scatter, "gamma_drawdown_over_gamma_dc", "each run's band"),
+        **ranges,
+        "verdict": "not testable here" if n == 0 else _count_verdict(lo, hi, n, lambda k: 2 * k >= n),
+        "test": f"a run passes if Gamma(d_c)/W(d_c) - band >= {NONELASTIC} and the fall on [{ELASTIC_CHECK} d_c, "
+                f"d_c] + band <= {MONOTONE} Gamma(d_c); reproduced if every run passes, partly if half do; "
+                "undecided if runs within their band change the verdict",
+        "note": f"figure {fig22}",
     })
-    expo = np.array([r["epot_exponent"] for r in ok])
-    finite = expo[np.isfinite(expo)]
-    if len(finite) == 0:
+
+    expo = np.array([r["epot_exponent"] for r in ok], float)
+    sd_x = SEED_SD_FACTOR * _sds(scatter, "epot_exponent", ok)
+    sd_x = np.where(np.isfinite(sd_x), sd_x, 0.0)
+
+    def level(lo_e, hi_e, whole):
+        """2: in the first range, 1: in the second, 0: outside; whole: the whole band, else any of it."""
+        for k, (a, b) in enumerate(EXPONENT):
+            if (a <= lo_e and hi_e <= b) if whole else (lo_e <= b and hi_e >= a):
+                return 2 - k
+        return 0
+    finite = np.isfinite(expo)
+    if not finite.any():
         verdict = "not testable here"
-    elif np.all((finite >= EXPONENT[0][0]) & (finite <= EXPONENT[0][1])):
-        verdict = "reproduced"
-    elif np.all((finite >= EXPONENT[1][0]) & (finite <= EXPONENT[1][1])):
-        verdict = "partly reproduced"
     else:
-        verdict = "not reproduced"
+        words = {2: "reproduced", 1: "partly reproduced", 0: "not reproduced"}
+        worst_level = min(level(e - s, e + s, True) for e, s in zip(expo[finite], sd_x[finite]))
+        best_level = min(level(e - s, e + s, False) for e, s in zip(expo[finite], sd_x[finite]))
+        verdict = (words[worst_level] if worst_level == best_level else
+                   undecided(f"the exponents' bands reach from '{words[worst_level]}' to '{words[best_level]}'"))
     out.append({
         "claim": "The potential energy grows as the square of the displacement at small and intermediate "
                  "loads (Fig. 21)",
         "study": "'a change in the total potential energy should be proportional to the squared sample "
                  "deformation. Such a behavior is indeed visible'",
-        "ours": "log-log slope of Epot vs d on [0.2, 0.8] d_c: " + ", ".join(f"{e:.2f}" for e in expo)
+        "ours": "log-log slope of Epot vs d on [0.2, 0.8] d_c: "
+                + ", ".join(band_text(e, s, "{:.2f}") if s > 0 else f"{e:.2f}" for e, s in zip(expo, sd_x))
                 + " (Rmax/Rmin ascending)",
+        "uncertainty": _uncertainty(scatter, "epot_exponent", "each run's band"),
+        **ranges,
         "verdict": verdict,
-        "note": f"figure {fig21}; reproduced if every slope is in {list(EXPONENT[0])}, partly if in "
-                f"{list(EXPONENT[1])}",
+        "test": f"reproduced if every slope's band lies in {list(EXPONENT[0])}, partly if in {list(EXPONENT[1])}, "
+                "not reproduced if one lies outside it; undecided if the bands reach across a bound",
+        "note": f"figure {fig21}",
     })
-    band = np.array([r["breaks_in_band"] for r in ok])
+
+    shares = np.array([r["breaks_in_band"] for r in ok], float)
+    sd_b = SEED_SD_FACTOR * _sds(scatter, "breaks_in_band", ok)
+    sd_b = np.where(np.isfinite(sd_b), sd_b, 0.0)
+    lo_pass = shares - sd_b >= BAND_SHARE
+    hi_pass = shares + sd_b >= BAND_SHARE
+    words = lambda passes: ("reproduced" if np.all(passes) else "partly reproduced" if np.any(passes)  # noqa: E731
+                            else "not reproduced")
     sites = "; ".join(f"{r['run_id']}: {r['nucleation_site']} (r/R {r['nucleation_r_over_R']:.2f}, "
                       f"|y|/R {r['nucleation_absy_over_R']:.2f})" for r in ok)
     out.append({
@@ -330,11 +446,15 @@ def claims(rows, figures):
         "study": "Fig. 17: 'the creation of a tensile crack ... in the middle of the sample'; the study "
                  "discusses centre vs near-surface nucleation (Hudson et al. 1972) without a number",
         "ours": "share of broken bonds within |x| < R/4 of the loading diameter: "
-                + ", ".join(f"{b:.2f}" for b in band)
+                + ", ".join(band_text(b, s, "{:.2f}") if s > 0 else f"{b:.2f}" for b, s in zip(shares, sd_b))
                 + f" (uniform scatter: {band_area_fraction():.2f}); first 1 % of breaks: " + sites,
-        "verdict": ("not testable here" if n == 0 else "reproduced" if np.all(band >= BAND_SHARE)
-                    else "partly reproduced" if np.any(band >= BAND_SHARE) else "not reproduced"),
-        "note": f"figure {fig17}; reproduced if every run has >= {BAND_SHARE} of its breaks in the band",
+        "uncertainty": _uncertainty(scatter, "breaks_in_band", "each run's band"),
+        **ranges,
+        "verdict": ("not testable here" if n == 0 else words(lo_pass) if words(lo_pass) == words(hi_pass)
+                    else undecided("runs within their seed band of the threshold")),
+        "test": f"reproduced if every run has share - band >= {BAND_SHARE} of its breaks in the band, partly if "
+                "some run has, not reproduced if none reaches it; undecided if the bands change the verdict",
+        "note": f"figure {fig17}",
     })
     return out
 

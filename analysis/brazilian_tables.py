@@ -1,7 +1,7 @@
 """Brazilian disc test: scaling table, claims and figures (study Section 4.3, Figs. 17, 19-23).
 
     python -m analysis.brazilian_tables --records results/runs/brazilian/*.h5 \
-        --tables results/tables --figures results/figures
+        --tables results/tables --figures results/figures [--scatter results/tables/seed_scatter.csv]
 
 Writes brazilian_scaling.{csv,md} (one row per Rmin), brazilian_claims.csv and the figures
 brazilian_load_displacement.png (Fig. 19), brazilian_broken_bonds.png (Fig. 20),
@@ -19,6 +19,7 @@ import pandas as pd  # noqa: E402
 from matplotlib.collections import EllipseCollection  # noqa: E402
 
 from analysis import brazilian  # noqa: E402
+from analysis.uncertainty import SeedScatter  # noqa: E402
 from analysis.tables import claims_frame, save_figure, table_parser, write_table  # noqa: E402
 
 FIGURES = {"load": "brazilian_load_displacement.png", "bonds": "brazilian_broken_bonds.png",
@@ -130,13 +131,47 @@ def plot_discs(rows, path):
     save_figure(fig, path)
 
 
+def ladder_text(path):
+    """What the ladder (error_vs_runtime.csv) says of the Brazilian Pmax_N and d_c_m: default rung against the
+    finest, at the ladder's one disc. Not added to the bands: these claims compare discs, and whether the resolution
+    error is common to them (it would cancel in a ratio or a relative curvature) is not measured. '' without it."""
+    if not path or not os.path.exists(path):
+        return ""
+    f = pd.read_csv(path)
+    f = f[f.scene == "brazilian"] if "scene" in f else f.iloc[0:0]
+    parts = []
+    for output in ("Pmax_N", "d_c_m"):
+        g = f[f.output == output]
+        base = g[g.role.astype(str).str.startswith("default")]
+        ref = g[g.role.astype(str).str.startswith("reference")]
+        if len(base) and len(ref) and float(ref.value.iloc[0]):
+            rel = abs(float(base.value.iloc[0]) / float(ref.value.iloc[0]) - 1)
+            parts.append(f"{output} {100 * rel:.0f} % ({base.rung.iloc[0]} vs {ref.rung.iloc[0]})")
+    if not parts:
+        return ""
+    model = f.engine_model.iloc[0] if "engine_model" in f and len(f) else "yade"  # before the column: YADE's model
+    return (f"resolution error (ladder, engine_model {model}, default rung vs finest, one disc): " + ", ".join(parts)
+            + "; not added to the bands (these claims compare discs; whether the error is common to them is not "
+              "measured)")
+
+
 def main():
-    a = table_parser(__doc__, reference=False).parse_args()
+    parser = table_parser(__doc__, reference=False)
+    parser.add_argument("--scatter", default=None,
+                        help="seed-scatter table (analysis/uncertainty.py); absent or missing: none measured")
+    parser.add_argument("--ladder", default=None,
+                        help="error_vs_runtime.csv (analysis/error_vs_runtime.py); absent or missing: none")
+    a = parser.parse_args()
+    scatter = SeedScatter.from_csv(a.scatter)
     rows = sorted((brazilian.analyse(p) for p in a.records), key=lambda r: r["rmax_over_rmin"])
     table = pd.DataFrame([{k: r[k] for k in SCALING_COLUMNS} for r in rows])
     write_table(table, os.path.join(a.tables, "brazilian_scaling.csv"), os.path.join(a.tables, "brazilian_scaling.md"))
     figures = {k: os.path.join(a.figures, v) for k, v in FIGURES.items()}
-    claims = claims_frame(brazilian.claims(rows, {k: os.path.basename(v) for k, v in figures.items()}))
+    claims = claims_frame(brazilian.claims(rows, {k: os.path.basename(v) for k, v in figures.items()},
+                                             scatter=scatter))
+    resolution = ladder_text(a.ladder)
+    if resolution:
+        claims["uncertainty"] = claims["uncertainty"].astype(str) + "; " + resolution
     write_table(claims, os.path.join(a.tables, "brazilian_claims.csv"))
     ok = [r for r in rows if r["status"] == "ok"]
     plot_series(ok, "load", "load P on the upper plate (kN)", figures["load"], 1e-3, "load vs displacement (Fig. 19)")

@@ -6,10 +6,12 @@ YADE's own conventions (engine_model yade), and now (the config's engine_model, 
         --tables results/tables
 
 Each `--stage` folder holds the claims tables of a finished study as they were committed then (grown_packer/: the
-last run on the grown packings; yade_model/: the last run with engine_model yade, before issue 20); `--after` the
-current ones. Rows are matched by scene and claim text; a claim present on one side only is listed with an empty
-other side. `changed` compares the last stage with now (which way, see ORDER); `why` names, for a claim that moved,
-what changed in its scene between the two (WHY); the numbers that decided are the `ours_*` columns.
+last run on the grown packings; yade_model/: the last run with engine_model yade, before issue 20; esys_model/: the
+last run on the study's model with the R^2- and count-based tests, before issue 21); `--after` the current ones. Rows
+are matched by scene and claim text; a claim present on one side only is listed with an empty other side. `changed`
+compares the last stage with now (which way, see ORDER); `why` names, for a claim that moved, its cause: WHY[stage]
+for a change of the model between the last stage and now, else the claim's own test and the uncertainty that
+decided it (the `test` and `uncertainty` columns of today's table); the numbers that decided are the `ours_*` columns.
 """
 import argparse
 import os
@@ -20,8 +22,9 @@ from analysis.tables import write_table
 
 SCENES = ("uniaxial", "brazilian", "stretching", "calving")
 ORDER = {"not reproduced": 0, "not testable here": 0, "partly reproduced": 1, "reproduced": 2}
-# What the model change (engine_model yade -> esys, yade_scripts/dem/esys_model.py) changed in each scene
-WHY = {
+# What the model change (engine_model yade -> esys, yade_scripts/dem/esys_model.py) changed in each scene: the cause
+# of a change when the last stage is the YADE model's
+MODEL_WHY = {
     "uniaxial": "ESyS's breaking rule with the moments (Fn/Fn0 + Mb/Mb0 + |Fs|/Fs0 + Mt/Mt0 > 1: the peak stress of "
                 "d2260_t07 0.54 x the force-only rule's), its bending moment 0.5 kb theta (the bending share of the "
                 "bond energy falls to ESyS's), its contacts (pi E (R1+R2)/4) and platen contact (pi R E)",
@@ -37,11 +40,20 @@ WHY = {
 }
 
 
-def scene_claims(folder, scene):
+WHY = {"YADE model": MODEL_WHY}
+CAUSE = ("test", "uncertainty")  # today's columns that name the cause of a change when the model did not change
+
+
+def scene_claims(folder, scene, extra=()):
     path = os.path.join(folder, f"{scene}_claims.csv")
+    columns = ["claim", "ours", "verdict"]
     if not os.path.exists(path):
-        return pd.DataFrame(columns=["claim", "ours", "verdict"])
-    return pd.read_csv(path, keep_default_na=False)[["claim", "ours", "verdict"]]
+        return pd.DataFrame(columns=columns + list(extra))
+    frame = pd.read_csv(path, keep_default_na=False)
+    for column in extra:
+        if column not in frame:
+            frame[column] = ""
+    return frame[columns + list(extra)]
 
 
 def direction(before, after):
@@ -49,7 +61,9 @@ def direction(before, after):
         return ""
     if not before or not after:
         return "only " + ("after" if after else "before")
-    b, a = ORDER.get(before), ORDER.get(after)
+    b, a = ORDER.get(before.split(" (")[0]), ORDER.get(after.split(" (")[0])
+    if after.startswith("undecided") and not before.startswith("undecided"):
+        return "now undecided"  # the test could not tell the claim from its alternative
     if b is None or a is None or a == b:
         return "changed"
     return "closer to the study" if a > b else "further from the study"
@@ -67,16 +81,19 @@ def compare(stages, after_dir, after_label="now"):
     for scene in SCENES:
         merged = None
         for label, folder in zip(labels, folders):
-            frame = scene_claims(folder, scene).rename(columns={"ours": f"ours_{column(label)}",
-                                                                "verdict": f"verdict_{column(label)}"})
+            extra = CAUSE if folder == after_dir else ()
+            frame = scene_claims(folder, scene, extra).rename(columns={"ours": f"ours_{column(label)}",
+                                                                       "verdict": f"verdict_{column(label)}"})
             merged = frame if merged is None else merged.merge(frame, on="claim", how="outer", sort=False)
         merged = merged.fillna("")
         last, now = column(labels[-2]), column(labels[-1])
+        model_why = WHY.get(labels[-2], {})
         for _, r in merged.iterrows():
             row = {"scene": scene, "claim": r["claim"]}
             row.update({f"verdict_{column(label)}": r[f"verdict_{column(label)}"] for label in labels})
             row["changed"] = direction(r[f"verdict_{last}"], r[f"verdict_{now}"])
-            row["why"] = WHY.get(scene, "") if row["changed"] else ""
+            cause = model_why.get(scene) or "; ".join(f"{c}: {r[c]}" for c in CAUSE if r.get(c))
+            row["why"] = cause if row["changed"] else ""
             row.update({f"ours_{column(label)}": r[f"ours_{column(label)}"] for label in labels[-2:]})
             rows.append(row)
     return pd.DataFrame(rows)

@@ -24,7 +24,7 @@ import pandas as pd
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 from analysis import brazilian, uniaxial  # noqa: E402
 from analysis.calving import receiver_series  # noqa: E402
-from analysis.records import read_record  # noqa: E402
+from analysis.records import engine_model, read_record  # noqa: E402
 from analysis.stretching import macro_young  # noqa: E402
 from analysis.tables import save_figure, table_parser, write_table  # noqa: E402
 
@@ -111,6 +111,7 @@ def rung_rows(records, ladder, benchmarks):
                 "dt_limited_by": a.get("dt_limited_by", ""),
                 "rate_factor": float(match["rate"]), "loading_rate": rate_value, "loading_rate_unit": rate_label,
                 "packing_seed": int(match["seed"]) if match["seed"] else int(record.params.get("seed", -1)),
+                "engine_model": engine_model(a, record.params),
                 "steps": int(a["steps"]), "value": value, "analytic": analytic(scene, output, record),
                 "wall_s": wall, "cpu_s": cpu, "max_rss_mb": rss,
                 "status": a.get("status", ""), "stop_reason": a.get("stop_reason", ""),
@@ -185,7 +186,7 @@ def add_errors(frame, ladder):
 
 
 COLUMNS = ["scene", "output", "rung", "role", "particles", "radius_scale", "dt_fraction", "dt_s", "dt_limited_by",
-           "rate_factor", "packing_seed", "loading_rate", "loading_rate_unit", "steps", "value", "reference", "relative_error",
+           "rate_factor", "packing_seed", "engine_model", "loading_rate", "loading_rate_unit", "steps", "value", "reference", "relative_error",
            "analytic", "relative_error_analytic", "wall_s", "cpu_s", "max_rss_mb", "status", "stop_reason",
            "cheapest_within_tolerance"]
 

@@ -2,16 +2,19 @@
 
 Claims tables (one row per finding of the study) share the columns of CLAIM_COLUMNS:
 claim, study (what the study says, with its number where it gives one), ours (our measured figure),
-verdict ('reproduced', 'partly reproduced', 'not reproduced', 'not testable here', or 'not applicable (why)'
+uncertainty (how far ours could move: the seed scatter of analysis/uncertainty.py, the ladder's resolution error
+where one exists, and what the test read), range_study and range_ours (the range a claim across a parameter was
+judged over, the study's and ours), verdict ('reproduced', 'partly reproduced', 'not reproduced', 'undecided
+(why)' when the data cannot tell the claim from its alternative, 'not testable here', or 'not applicable (why)'
 when the runs have no data the claim needs, e.g. one's own sets of which none broke: README "Your own
-material"), note.
+material"), test (the decision rule, fixed before any comparison; analysis/claim_stats.py), note.
 """
 import argparse
 import os
 
 import pandas as pd
 
-CLAIM_COLUMNS = ["claim", "study", "ours", "verdict", "note"]
+CLAIM_COLUMNS = ["claim", "study", "ours", "uncertainty", "range_study", "range_ours", "verdict", "test", "note"]
 
 
 def write_table(frame, csv_path, md_path=None, float_format="%.4g", markdown=None):

@@ -1,7 +1,8 @@
 """Uniaxial compression tables, claims and figures beside the study's Tables 2, 4, 6 and 7.
 
     python -m analysis.uniaxial_tables --records results/runs/uniaxial_compression/*.h5 \
-        --reference reference --tables results/tables --figures results/figures
+        --reference reference --tables results/tables --figures results/figures \
+        [--scatter results/tables/seed_scatter.csv]
 
 Writes uniaxial_micro_macro.{csv,md}, uniaxial_energy_shares.{csv,md}, uniaxial_claims.csv and the
 figures uniaxial_stress_strain_{940,2260}.png, uniaxial_energy_shares.png,
@@ -22,7 +23,11 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from analysis import uniaxial  # noqa: E402
+from analysis.claim_stats import (SEED_SD_FACTOR, band_text, bounded_verdict, equivalence_verdict,  # noqa: E402
+                                  linear_fit, permutation_pvalue, sign_verdict, undecided, within_group_slope,
+                                  within_verdict)
 from analysis.records import read_record  # noqa: E402
+from analysis.uncertainty import SeedScatter  # noqa: E402
 from analysis.tables import claims_frame, save_figure, table_parser, write_table  # noqa: E402
 
 MPA, GPA = 1e6, 1e9
@@ -161,150 +166,411 @@ def energy_table(results, potential_ref, kinetic_ref, twins=None):
     return pd.DataFrame(rows, columns=ENERGY_COLUMNS)
 
 
-def loglog_slope(frame, x, y):
-    data = frame[[x, y]].replace([np.inf, -np.inf], np.nan).dropna()
-    data = data[(data[x] > 0) & (data[y] > 0)]
-    if data[x].nunique() < 2:
-        return np.nan, np.nan
-    slope, _, r2 = uniaxial.linear_fit(np.log10(data[x]), np.log10(data[y]))
-    return slope, r2
-
-
-def paired_effect(frame, vary, fixed, value):
-    """Relative change of `value` across sets that differ only in `vary` (pairs of equal `fixed`)."""
-    effects = []
-    data = frame.dropna(subset=[value])
-    for _, group in data.groupby(fixed):
-        if group[vary].nunique() < 2:
-            continue
-        ordered = group.sort_values(vary)
-        values = ordered[value].to_numpy()
-        effects.append((ordered.set_id.tolist(), ordered[vary].tolist(), values))
-    return effects
+# ---------------------------------------------------------------------------------------------
+# Claims (Section 4.2.4). Thresholds are fixed here, before any comparison; every number a verdict reads carries
+# its uncertainty band (claim_stats.SEED_SD_FACTOR x its seed sd, analysis/uncertainty.py).
+SCENE = "uniaxial_compression"  # the scene's name in the seed-scatter table
+PARAMETERS = ["density_kg_m3", "micro_young_GPa", "micro_poisson", "cohesion_MPa", "tan_angle"]  # a set's identity
+PROPORTIONAL_TOL = 0.05         # 'proportional': the log-log slope's 95 % interval within 1 +- this
+RATIO_TOL = 0.2                 # macro E / micro E: ours within this relative tolerance (+ band) of the study's
+COHESION_SPREAD = 0.05          # 'unchanged': largest relative spread (max - min) / mean of macro E in a group
+SHEAR_OVER_ROTATION = 5.0       # '>>': shear share more than this x max(bending, twisting)
+LINEAR_DOMINANCE = 50.0         # 'dominates': every broken sample's linear kinetic share above this (%)
+COHESION_GROUP_GAP = 5.0        # the cohesion grouping: high-cohesion linear share this many points lower
+COHESION_SPLIT_MPA = 1e4        # the study's two groups: cohesion >= 10^4 MPa vs below
+ALPHA = 0.05                    # permutation test of a grouping
+PERMUTATION_SEED = 0
 
 
 def not_applicable(why):
     return f"not applicable ({why})"
 
 
-def claims(micro_macro, energy):
-    """Section 4.2.4 claims; a claim the runs have no data for says 'not applicable (why)'."""
-    ok = micro_macro[micro_macro.status == "ok"]
+def _scatter(scatter):
+    if scatter is None:
+        from analysis.uncertainty import SeedScatter
+
+        return SeedScatter()
+    return scatter
+
+
+def _uncertainty(scatter, quantity, what, without="no band: decided on the values alone"):
+    """What a verdict's band was made from: the seed scatter of `quantity` and `what` was done with it, or
+    `without` when nothing was measured."""
+    text = scatter.text(SCENE, quantity)
+    if not len(scatter) or text.startswith("no seed scatter"):
+        return f"{quantity}: no seed scatter measured (snakemake uncertainty); {without}"
+    return f"{quantity}: {text}; band = {SEED_SD_FACTOR:g} sd; {what}"
+
+
+def _key(row):
+    return tuple(float(f"{float(row[c]):.12g}") for c in PARAMETERS)
+
+
+def identical_sets(frame):
+    """Groups (lists of set_ids, in table order) of two or more rows with the same PARAMETERS."""
+    groups = {}
+    for _, row in frame.iterrows():
+        groups.setdefault(_key(row), []).append(row["set_id"])
+    return [ids for ids in groups.values() if len(ids) > 1]
+
+
+def study_contradictions(micro_macro):
+    """The study's identical sets with different outcomes (its Tables 3/5): [(set_ids, [study_broke, ...])]."""
+    twins = micro_macro[micro_macro.study_broke.notna()]
+    broke = dict(zip(twins.set_id, twins.study_broke.astype(bool)))
+    out = []
+    for ids in identical_sets(twins):
+        outcomes = [broke[i] for i in ids]
+        if len(set(outcomes)) > 1:
+            out.append((ids, outcomes))
+    return out
+
+
+def merge_identical(frame, value):
+    """One row per distinct parameter set: set_id joined with '=', `value` the mean over the identical sets (ours
+    are deterministic: identical sets give one value; the study's can differ)."""
+    rows = []
+    data = frame.dropna(subset=[value])
+    for _, group in data.groupby(PARAMETERS, sort=False):
+        row = group.iloc[0].copy()
+        row["set_id"] = "=".join(group.set_id)
+        row[value] = group[value].mean()
+        rows.append(row)
+    return pd.DataFrame(rows, columns=frame.columns)
+
+
+def loglog_slope(frame, x, y, rel_sd=None):
+    """Log-log slope of y on x with its 95 % interval (claim_stats.linear_fit; `rel_sd`: each point's relative seed
+    sd, a column of `frame`)."""
+    data = frame.replace([np.inf, -np.inf], np.nan).dropna(subset=[x, y])
+    data = data[(data[x] > 0) & (data[y] > 0)]
+    if data[x].nunique() < 2:
+        return None
+    sigma = None if rel_sd is None else data[rel_sd].to_numpy() / np.log(10)
+    if sigma is not None and not np.all(np.isfinite(sigma) & (sigma > 0)):
+        sigma = None
+    return linear_fit(np.log10(data[x]), np.log10(data[y]), sigma)
+
+
+def paired_effect(frame, vary, fixed, value):
+    """Groups of sets that differ only in `vary` (equal `fixed`): [(set_ids, vary values, values)], sorted by vary."""
+    effects = []
+    data = frame.dropna(subset=[value])
+    for _, group in data.groupby(fixed):
+        if group[vary].nunique() < 2:
+            continue
+        ordered = group.sort_values(vary)
+        effects.append((ordered.set_id.tolist(), ordered[vary].tolist(), ordered[value].to_numpy()))
+    return effects
+
+
+def _largest_spread(effects):
+    spreads = [(float(np.ptp(v) / np.mean(v)), ids) for ids, _, v in effects]
+    return max(spreads) if spreads else (np.nan, [])
+
+
+def _falling_nu(frame, value, scatter_rel=None):
+    """Merged groups of fixed (density, micro E, cohesion, tan) with two micro nu or more, and the pooled
+    within-group slope of ln(value) on nu."""
+    merged = merge_identical(frame, value)
+    effects = paired_effect(merged, "micro_poisson", ["density_kg_m3", "micro_young_GPa", "cohesion_MPa",
+                                                      "tan_angle"], value)
+    xs, ys, gs = [], [], []
+    for k, (_, nus, v) in enumerate(effects):
+        xs += list(nus)
+        ys += list(np.log(v))
+        gs += [k] * len(v)
+    sigma = None if scatter_rel is None or not np.isfinite(scatter_rel) else np.full(len(ys), scatter_rel)
+    slope = within_group_slope(xs, ys, gs, sigma) if effects else None
+    return effects, slope
+
+
+def _groups_text(effects, fmt="{:.3g}"):
+    return "; ".join(f"{'/'.join(ids)}: " + "/".join(fmt.format(x) for x in v) for ids, _, v in effects)
+
+
+def _kinetic_grouping(values, cohesion):
+    """Mean linear share below the split minus above it, and its permutation p-value (shuffled cohesion labels)."""
+    values, high = np.asarray(values, float), np.asarray(cohesion, float) >= COHESION_SPLIT_MPA
+    if high.all() or not high.any():
+        return np.nan, np.nan
+    stat = lambda v, lab: float(v[~lab].mean() - v[lab].mean())  # noqa: E731
+    return stat(values, high), permutation_pvalue(stat, values, high, seed=PERMUTATION_SEED)
+
+
+def claims(micro_macro, energy, scatter=None):
+    """Section 4.2.4 claims; a claim the runs have no data for says 'not applicable (why)'. `scatter` is the seed
+    scatter (analysis.uncertainty.SeedScatter; None: nothing measured)."""
+    scatter = _scatter(scatter)
+    ok = micro_macro[micro_macro.status == "ok"].copy()
     twins = micro_macro[micro_macro.study_macro_young_GPa.notna()]
+    contradictions = study_contradictions(micro_macro)
+    contradictory = {i for ids, _ in contradictions for i in ids}
+    consistent_twins = twins[~twins.set_id.isin(contradictory)]
+    contradiction_text = "; ".join(
+        " = ".join(f"{i} ({'broke' if b else 'intact'})" for i, b in zip(ids, outcomes))
+        for ids, outcomes in contradictions)
+    densities = ", ".join(f"{d:g}" for d in sorted(twins.density_kg_m3.unique()))
+    range_study = (f"{len(twins)} sets of Tables 2/4 (densities {densities}"
+                   f" kg/m3; micro E {twins.micro_young_GPa.min():g}-{twins.micro_young_GPa.max():g} GPa)"
+                   if len(twins) else NO_STUDY)
+    range_ours = (f"{len(ok)} stable sets of {len(micro_macro)} (micro E {ok.micro_young_GPa.min():g}-"
+                  f"{ok.micro_young_GPa.max():g} GPa, micro nu {ok.micro_poisson.min():g}-{ok.micro_poisson.max():g})"
+                  if len(ok) else f"no stable set of {len(micro_macro)}")
+    ranges = {"range_study": range_study, "range_ours": range_ours}
+    rel_e = scatter.rel_sd(SCENE, "macro_young_Pa")
+    ok["rel_sd_E"] = [scatter.rel_sd(SCENE, "macro_young_Pa", s) for s in ok.set_id]
     rows = []
 
-    slope, r2 = loglog_slope(ok, "micro_young_GPa", "macro_young_GPa")
-    s_slope, s_r2 = loglog_slope(twins, "micro_young_GPa", "study_macro_young_GPa")
-    ratio = ok.macro_over_micro_young.median()
-    study_ratio = twins.study_macro_over_micro_young.median()
-    n_young = ok.micro_young_GPa.nunique()
+    merged = merge_identical(ok, "macro_young_GPa")
+    fit = loglog_slope(merged, "micro_young_GPa", "macro_young_GPa", "rel_sd_E")
+    s_fit = loglog_slope(twins, "micro_young_GPa", "study_macro_young_GPa")
+    s_fit_c = loglog_slope(consistent_twins, "micro_young_GPa", "study_macro_young_GPa")
+    rule = lambda f: equivalence_verdict(f.slope, f.lo, f.hi, 1.0, PROPORTIONAL_TOL)  # noqa: E731
+    fit_text = lambda f: f"log-log {f.text()}, R^2 {f.r2:.3f}"  # noqa: E731
     rows.append({
         "claim": "macro Young's modulus is proportional to micro Young's modulus",
-        "study": (f"log-log slope {s_slope:.3f} (R^2 {s_r2:.3f}) over its sets" if np.isfinite(s_slope)
-                  else f"{NO_STUDY} (fewer than two of these sets are the study's)"),
-        "ours": f"log-log slope {slope:.3f} (R^2 {r2:.3f}) over {len(ok)} stable sets" if np.isfinite(slope)
-        else f"{len(ok)} stable sets, {n_young} micro E value(s)",
-        "verdict": ("reproduced" if abs(slope - 1) < 0.05 and r2 > 0.98 else "not reproduced") if np.isfinite(slope)
-        else not_applicable("fewer than two stable sets of different micro E"),
-        "note": "proportional read as a log-log slope within 0.05 of 1 with R^2 > 0.98",
+        "study": (f"{fit_text(s_fit)} over its {len(twins)} sets; the same test on the study's data: {rule(s_fit)}"
+                  + (f" (without its self-contradictory sets: {fit_text(s_fit_c)}: {rule(s_fit_c)})"
+                     if contradictory and s_fit_c is not None else "")
+                  if s_fit is not None else f"{NO_STUDY} (fewer than two of these sets are the study's)"),
+        "ours": (f"{fit_text(fit)} over {len(merged)} distinct stable sets ({len(ok)} runs)" if fit is not None
+                 else f"{len(ok)} stable sets, {ok.micro_young_GPa.nunique()} micro E value(s)"),
+        "uncertainty": _uncertainty(scatter, "macro_young_Pa", "each point weighted by 1/its seed sd in log10, the "
+                                    "interval widened by the misfit",
+                                    "the slope's interval from the residuals alone (t, n - 2 dof)"),
+        **ranges,
+        "verdict": rule(fit) if fit is not None else not_applicable("fewer than two stable sets of different micro E"),
+        "test": f"equivalence: reproduced if the log-log slope's 95 % interval lies within 1 +- {PROPORTIONAL_TOL}, "
+                "not reproduced if wholly outside, else undecided; identical sets merged; the study's data judged "
+                "by the same rule",
+        "note": "holds by construction here, not a test of the model: every stiffness (bonds, particle contacts, "
+                "walls) scales with micro E on one packing, so macro E / micro E depends on micro nu, tan and "
+                "cohesion only (the sets' E differ by whole decades, 1-1000 GPa, so the slope is fixed by them)",
     })
+
+    ratio = ok.macro_over_micro_young.median()
+    study_ratio = twins.study_macro_over_micro_young.median()
+    band = SEED_SD_FACTOR * abs(ratio) * scatter.rel_sd(SCENE, "macro_over_micro_young")
     rows.append({
         "claim": "(constant of that proportionality) macro E / micro E",
         "study": f"median {study_ratio:.2f}" if np.isfinite(study_ratio) else f"{NO_STUDY} (no set is the study's)",
-        "ours": f"median {ratio:.2f}" if np.isfinite(ratio) else "no stable set",
-        "verdict": ("reproduced" if abs(ratio / study_ratio - 1) < 0.2 else "not reproduced")
+        "ours": f"median {band_text(ratio, band, '{:.2f}')}" if np.isfinite(ratio) else "no stable set",
+        "uncertainty": _uncertainty(scatter, "macro_over_micro_young", "the scene's pooled relative sd"),
+        **ranges,
+        "verdict": within_verdict(ratio, study_ratio, RATIO_TOL, band)
         if np.isfinite(ratio) and np.isfinite(study_ratio)
         else not_applicable("no set with a study value" if np.isfinite(ratio) else "no stable set"),
+        "test": f"reproduced if |ours - study| <= {RATIO_TOL} x study + band (medians over the sets)",
         "note": "on the default cylinder (Rmax/Rmin 3); the ratio grows with Rmax/Rmin: at the study's 10 it is "
                 "2.5 in YADE and in ESyS-Particle on the same packing, and 5.0-5.1, the study's, with the stress read "
                 "as the ESyS tutorial's sum of both platens' forces over one area (tables uniaxial_radius_ratio, "
                 "engine_comparison; README)",
     })
 
-    cohesion_effects = paired_effect(ok, "cohesion_MPa", ["density_kg_m3", "micro_young_GPa", "micro_poisson",
-                                                          "tan_angle"], "macro_young_GPa")
-    spreads = [float(np.ptp(v) / np.mean(v)) for _, _, v in cohesion_effects]
-    worst = max(spreads) if spreads else np.nan
+    others = ["density_kg_m3", "micro_young_GPa", "micro_poisson", "tan_angle"]
+    effects = paired_effect(merge_identical(ok, "macro_young_GPa"), "cohesion_MPa", others, "macro_young_GPa")
+    worst, worst_ids = _largest_spread(effects)
+    band = SEED_SD_FACTOR * np.sqrt(2.0) * rel_e if np.isfinite(rel_e) else np.nan
+    s_worst, s_ids = _largest_spread(paired_effect(twins, "cohesion_MPa", others, "study_macro_young_GPa"))
+    c_worst, c_ids = _largest_spread(paired_effect(consistent_twins, "cohesion_MPa", others, "study_macro_young_GPa"))
+    study_rule = lambda w: bounded_verdict(w, 0.0, COHESION_SPREAD, above=False)  # noqa: E731
     rows.append({
         "claim": "cohesion leaves macro Young's modulus unchanged (other micro parameters fixed)",
-        "study": "equal E for Tests 1/2 and 3/4 (940); at most 2 % apart in the other pairs",
-        "ours": f"{len(spreads)} groups; largest relative spread of macro E {100 * worst:.1f} %" if spreads
-        else "no two stable sets differ only in cohesion",
-        "verdict": ("reproduced" if worst < 0.05 else "not reproduced") if spreads
+        "study": "equal E for Tests 1/2 and 3/4 (940); at most 2 % apart in the other pairs"
+                 + (f"; the same test on the study's data: largest spread {100 * s_worst:.1f} % ({'/'.join(s_ids)}): "
+                    f"{study_rule(s_worst)}" if np.isfinite(s_worst) else "")
+                 + (f"; without its self-contradictory sets {100 * c_worst:.1f} % ({'/'.join(c_ids)}): "
+                    f"{study_rule(c_worst)}" if contradictory and np.isfinite(c_worst) else ""),
+        "ours": f"{len(effects)} groups (identical sets merged); largest relative spread of macro E "
+                f"{100 * worst:.1f} %" + (f" +- {100 * band:.1f} %" if np.isfinite(band) else "")
+                + f" ({'/'.join(worst_ids)})" if effects else "no two stable sets differ only in cohesion",
+        "uncertainty": _uncertainty(scatter, "macro_young_Pa", f"band of a difference of two sets = {SEED_SD_FACTOR:g}"
+                                    " x sqrt(2) x the pooled relative sd (an upper bound: the sets of a group share one "
+                                    "packing)"),
+        **ranges,
+        "verdict": bounded_verdict(worst, band, COHESION_SPREAD, above=False) if effects
         else not_applicable("no two stable sets that differ only in cohesion"),
+        "test": f"identical sets merged; reproduced if the largest spread + band <= {COHESION_SPREAD}, not reproduced "
+                f"if spread - band > {COHESION_SPREAD}, else undecided",
         "note": "macro E is fitted at 10-50 % of the peak stress, before significant breakage",
     })
 
-    nu_effects = paired_effect(ok, "micro_poisson", ["density_kg_m3", "micro_young_GPa", "cohesion_MPa",
-                                                     "tan_angle"], "macro_young_GPa")
-    decreasing = [bool(np.all(np.diff(v) < 0)) for _, _, v in nu_effects]
+    effects, pooled = _falling_nu(ok, "macro_young_GPa", rel_e)
+    falling = [bool(np.all(np.diff(v) < 0)) for _, _, v in effects]
+    consistent_e = consistent_twins.copy()
+    s_effects, s_pooled = _falling_nu(consistent_e, "study_macro_young_GPa")
+    s_falling = [bool(np.all(np.diff(v) < 0)) for _, _, v in s_effects]
+
+    def nu_verdict(slope, falls):
+        sign = sign_verdict(slope, want=-1)
+        return "partly reproduced" if sign == "reproduced" and not all(falls) else sign
+    def slope_text(s):
+        return f"pooled within-group d ln E / d nu {s.slope:.3g} (95 % interval {s.lo:.3g} to {s.hi:.3g}, {s.dof} dof)"
+    dup_text = ("; ".join("=".join(ids) for ids in identical_sets(ok)))
     rows.append({
         "claim": "lower micro Poisson's ratio gives higher macro Young's modulus",
-        "study": "e.g. 940 Tests 13 (nu 0.25) 492 GPa vs 15 (nu 0.34) 480 GPa; Tests 17/16/14",
-        "ours": "no two stable sets differ only in micro Poisson's ratio" if not decreasing else
-        f"{sum(decreasing)} of {len(decreasing)} groups with macro E falling as micro nu rises: "
-                + "; ".join(f"{'/'.join(ids)}: " + "/".join(f"{x:.3g}" for x in v) for ids, _, v in nu_effects),
-        "verdict": ("reproduced" if all(decreasing) else "partly reproduced" if any(decreasing) else "not reproduced")
-        if decreasing else not_applicable("no two stable sets that differ only in micro Poisson's ratio"),
-        "note": "",
+        "study": "e.g. 940 Tests 13 (nu 0.25) 492 GPa vs 15 (nu 0.34) 480 GPa; Tests 17/16/14"
+                 + (f"; the same test on the study's data (its consistent sets, identical ones merged by their mean): "
+                    f"{sum(s_falling)} of {len(s_falling)} groups falling, {slope_text(s_pooled)}: "
+                    f"{nu_verdict(s_pooled, s_falling)}" if s_effects else ""),
+        "ours": "no two stable sets differ only in micro Poisson's ratio" if not effects else
+        f"{sum(falling)} of {len(falling)} groups (identical sets merged) with macro E falling as micro nu rises: "
+        + _groups_text(effects) + f"; {slope_text(pooled)}",
+        "uncertainty": _uncertainty(scatter, "macro_young_Pa", "each ln E given the pooled relative sd, the pooled "
+                                    "slope's interval widened by the misfit",
+                                    "the pooled slope's interval from the residuals alone (t, n - groups - 1 dof)"),
+        **ranges,
+        "verdict": nu_verdict(pooled, falling) if effects
+        else not_applicable("no two stable sets that differ only in micro Poisson's ratio"),
+        "test": "identical parameter sets merged first (so that duplicates cannot tie); groups of fixed density, "
+                "micro E, cohesion and tan; reproduced if the pooled within-group slope of ln(macro E) on micro nu has "
+                "a 95 % interval below 0 and every group falls, partly if the slope is below 0 but a group does not "
+                "fall, not reproduced if the interval is above 0, else undecided",
+        "note": f"identical sets merged: {dup_text}" if dup_text else "",
     })
 
     broken = energy[energy.broke.astype(str) == "True"]
-    study = {k: energy[f"study_{k}_pct"].mean() for k in ("normal", "shear", "bending", "twisting")}
+    kinds = ("normal", "shear", "bending", "twisting")
+    quantity = {"normal": "share_E_normal", "shear": "share_E_shear", "bending": "share_E_bending",
+                "twisting": "share_E_twisting"}
+    study = {k: energy[f"study_{k}_pct"].mean() for k in kinds}
+
+    def shares_verdict(mean, bands):
+        lo = {k: mean[k] - bands[k] for k in kinds}
+        hi = {k: mean[k] + bands[k] for k in kinds}
+        rot_lo, rot_hi = max(lo["bending"], lo["twisting"]), max(hi["bending"], hi["twisting"])
+        order_sure = lo["normal"] > hi["shear"] and lo["shear"] > rot_hi
+        order_maybe = hi["normal"] > lo["shear"] and hi["shear"] > rot_lo
+        gap_sure = lo["shear"] > SHEAR_OVER_ROTATION * rot_hi
+        gap_maybe = hi["shear"] > SHEAR_OVER_ROTATION * max(rot_lo, 1e-300)
+        word = lambda order, gap: ("reproduced" if order and gap else "partly reproduced" if order  # noqa: E731
+                                   else "not reproduced")
+        worst, best = word(order_sure, gap_sure), word(order_maybe, gap_maybe)
+        return worst if worst == best else undecided(f"the shares' bands reach from '{worst}' to '{best}'")
+    study_ok = all(np.isfinite(v) for v in study.values())
     study_text = ("normal {normal:.1f} %, shear {shear:.1f} %, bending {bending:.1f} %, twisting {twisting:.1f} % "
-                  "(mean over its broken samples)".format(**study) if np.isfinite(study["normal"])
+                  "(mean over its broken samples)".format(**study) + "; the same test on the study's data: "
+                  + shares_verdict(study, {k: 0.0 for k in kinds}) if study_ok
                   else f"{NO_STUDY} (no set is one of the study's broken samples)")
     study_linear = energy["study_kinetic_linear_pct"].dropna()
+    word_k = lambda d, g: ("reproduced" if d and g else "partly reproduced" if d else "not reproduced")  # noqa: E731
+    s_rows = energy.dropna(subset=["study_kinetic_linear_pct"])
+    s_gap, s_p = _kinetic_grouping(s_rows.study_kinetic_linear_pct, s_rows.cohesion_MPa)
     study_kinetic = (f"linear share {study_linear.min():.0f}-{study_linear.max():.0f} % (Test 1 at 940: 3.8 %); "
-                     "cohesion 10^4 sets mostly near 80 %, cohesion <= 10^3 near 94 %" if len(study_linear)
-                     else f"{NO_STUDY} (no set is one of the study's broken samples)")
+                     "cohesion 10^4 sets mostly near 80 %, cohesion <= 10^3 near 94 %"
+                     + (f"; the same test on the study's data: dominance "
+                        f"{'holds' if study_linear.min() > LINEAR_DOMINANCE else 'fails'}"
+                        f" (min {study_linear.min():.1f} %), cohesion gap {s_gap:.1f} points, permutation p {s_p:.3g}: "
+                        + word_k(study_linear.min() > LINEAR_DOMINANCE, s_gap > COHESION_GROUP_GAP and s_p < ALPHA)
+                        if np.isfinite(s_gap) else "")
+                     if len(study_linear) else f"{NO_STUDY} (no set is one of the study's broken samples)")
     if len(broken):
-        mean = {k: broken[f"{k}_pct"].mean() for k in ("normal", "shear", "bending", "twisting")}
-        order = mean["normal"] > mean["shear"] > max(mean["bending"], mean["twisting"])
+        mean = {k: broken[f"{k}_pct"].mean() for k in kinds}
+        bands = {k: SEED_SD_FACTOR * abs(mean[k]) * scatter.rel_sd(SCENE, quantity[k]) for k in kinds}
+        bands = {k: b if np.isfinite(b) else 0.0 for k, b in bands.items()}
         gap = mean["shear"] / max(mean["bending"], mean["twisting"])
         rows.append({
             "claim": "potential energy in the breaking range: normal > shear >> bending, twisting",
             "study": study_text,
-            "ours": "normal {normal:.1f} %, shear {shear:.1f} %, bending {bending:.1f} %, twisting {twisting:.1f} % "
-                    "(mean over {n} broken samples)".format(n=len(broken), **mean),
-            "verdict": ("reproduced" if order and gap > 5 else "partly reproduced" if order else "not reproduced"),
-            "note": f"shear / max(bending, twisting) = {gap:.1f} here ('>>' read as more than 5x)",
+            "ours": ", ".join(f"{k} {band_text(mean[k], bands[k], '{:.1f}') if bands[k] else f'{mean[k]:.1f}'} %"
+                              for k in kinds) + f" (mean over {len(broken)} broken samples); shear / max(bending, "
+                                                f"twisting) = {gap:.1f}",
+            "uncertainty": "; ".join(_uncertainty(scatter, quantity[k], "the scene's pooled relative sd") for k in
+                                     ("normal", "shear")) + "; bending and twisting likewise",
+            **ranges,
+            "verdict": shares_verdict(mean, bands),
+            "test": f"means over the broken samples; reproduced if normal > shear > max(bending, twisting) and shear > "
+                    f"{SHEAR_OVER_ROTATION:g} x max(bending, twisting) over the whole bands ('>>'), partly if only the "
+                    "order holds, not reproduced if the order fails; undecided if the bands change the verdict",
+            "note": "",
         })
         linear = broken["kinetic_linear_pct"]
-        high_c = broken[broken.cohesion_MPa >= 1e4].kinetic_linear_pct.mean()
-        low_c = broken[broken.cohesion_MPa < 1e4].kinetic_linear_pct.mean()
-        grouped = np.isfinite(high_c) and np.isfinite(low_c)
+        band_lin = SEED_SD_FACTOR * abs(linear.min()) * scatter.rel_sd(SCENE, "share_Ek_linear")
+        band_lin = band_lin if np.isfinite(band_lin) else 0.0
+        diff, p = _kinetic_grouping(linear, broken.cohesion_MPa)
+        band_diff = np.sqrt(2.0) * band_lin
+        dom = (linear.min() - band_lin > LINEAR_DOMINANCE, linear.min() + band_lin > LINEAR_DOMINANCE)
+        grp = (np.isfinite(diff) and diff - band_diff > COHESION_GROUP_GAP and p < ALPHA,
+               np.isfinite(diff) and diff + band_diff > COHESION_GROUP_GAP and p < ALPHA)
+        worst_w, best_w = word_k(dom[0], grp[0]), word_k(dom[1], grp[1])
+        high_c = broken[broken.cohesion_MPa >= COHESION_SPLIT_MPA].kinetic_linear_pct.mean()
+        low_c = broken[broken.cohesion_MPa < COHESION_SPLIT_MPA].kinetic_linear_pct.mean()
         rows.append({
             "claim": "linear kinetic energy dominates; two groups near 80/20 and 94/6 set by cohesion",
             "study": study_kinetic,
             "ours": f"linear share {linear.min():.1f}-{linear.max():.1f} % (mean {linear.mean():.1f} %); "
-                    f"cohesion >= 10^4 MPa: {high_c:.1f} %, < 10^4 MPa: {low_c:.1f} %",
-            "verdict": ("reproduced" if linear.min() > 50 and grouped and high_c < low_c - 5 else
-                        "partly reproduced" if linear.min() > 50 else "not reproduced"),
-            "note": "the dominance part holds if every broken sample has > 50 % linear; the cohesion grouping "
-                    "needs the high-cohesion mean at least 5 points lower"
-                    + ("" if grouped else " (not testable here: the broken sets are all on one side of 10^4 MPa)"),
+                    f"cohesion >= 10^4 MPa: {high_c:.1f} %, < 10^4 MPa: {low_c:.1f} %"
+                    + (f"; gap {diff:.1f}" + (f" +- {band_diff:.1f}" if band_diff else "")
+                       + f" points, permutation p {p:.3g}"
+                       if np.isfinite(diff) else "; the broken sets are all on one side of 10^4 MPa"),
+            "uncertainty": _uncertainty(scatter, "share_Ek_linear", "the scene's pooled relative sd")
+                           + f"; permutation test {4999} shuffles of the cohesion labels, seed {PERMUTATION_SEED}",
+            **ranges,
+            "verdict": worst_w if worst_w == best_w else undecided(f"the bands reach from '{worst_w}' to '{best_w}'"),
+            "test": f"dominance: every broken sample's linear share - band > {LINEAR_DOMINANCE:g} %; grouping: the "
+                    "mean "
+                    f"linear share below cohesion {COHESION_SPLIT_MPA:g} MPa minus the mean above > "
+                    f"{COHESION_GROUP_GAP:g} points over the band and permutation p < {ALPHA}; reproduced if both, "
+                    "partly if only the dominance, not reproduced if not the dominance",
+            "note": "" if np.isfinite(diff) else "the cohesion grouping is not testable here",
         })
     else:
         for claim, text in (("potential energy in the breaking range: normal > shear >> bending, twisting", study_text),
                             ("linear kinetic energy dominates; two groups near 80/20 and 94/6 set by cohesion",
                              study_kinetic)):
             rows.append({"claim": claim, "study": text, "ours": f"no set broke (of {len(micro_macro)} sets)",
-                         "verdict": not_applicable("no set broke: no breaking range"),
+                         "uncertainty": "", **ranges,
+                         "verdict": not_applicable("no set broke: no breaking range"), "test": "",
                          "note": "energy shares are time averages over the breaking range, which needs a failure"})
+
     compared = micro_macro[micro_macro.study_broke.notna()]
-    agree = int((compared.broke.astype(str) == compared.study_broke.astype(str)).sum())
+    same = compared.broke.astype(str) == compared.study_broke.astype(str)
+    agree_all = int(same.sum())
+    consistent = compared[~compared.set_id.isin(contradictory)]
+    agree = int(same[consistent.index].sum()) if len(consistent) else 0
+    ceiling = len(consistent) + sum(max(sum(o), len(o) - sum(o)) for _, o in contradictions)
     n_broke = int((micro_macro.broke.astype(str) == "True").sum())
+    flips = set()
+    if len(scatter):
+        f = scatter.frame
+        f = f[(f.scene == SCENE) & (f.quantity == "broke") & (f.n >= 2)]
+        flips = set(f[f.sd > 0]["case"].astype(str))
+    agreeing = set(consistent.set_id[same[consistent.index]])
+    lo = agree - len(flips & agreeing)
+    hi = agree + len(flips & (set(consistent.set_id) - agreeing))
+    def word(k):
+        return "reproduced" if k == len(consistent) else "partly reproduced" if k else "not reproduced"
+    if not len(compared):
+        verdict = not_applicable("no set with a study value")
+    elif not len(consistent):
+        verdict = not_applicable("every set with a study value is one of its self-contradictory sets")
+    else:
+        verdict = word(lo) if word(lo) == word(hi) else undecided(f"{len(flips)} set(s) change outcome with the seed")
+    measured = f"outcome scatter: {scatter.text(SCENE, 'broke')}" if len(scatter) else \
+        "broke: no seed scatter measured (snakemake uncertainty); scored on the outcomes alone"
     rows.append({
         "claim": "which samples break within the study's loading (its Tables 3 and 5)",
-        "study": (f"{int(compared.study_broke.astype(bool).sum())} of {len(compared)} sets broke" if len(compared)
-                  else f"{NO_STUDY} (no set is the study's)"),
-        "ours": (f"{n_broke} broke; same outcome as the study for {agree} of {len(compared)} sets" if len(compared)
+        "study": (f"{int(compared.study_broke.astype(bool).sum())} of {len(compared)} sets broke"
+                  + (f"; identical sets with different outcomes (self-contradictory): {contradiction_text}; a "
+                     f"deterministic model can match at most {ceiling} of {len(compared)}" if contradictions else "")
+                  if len(compared) else f"{NO_STUDY} (no set is the study's)"),
+        "ours": (f"{n_broke} broke; same outcome as the study for {agree} of the {len(consistent)} consistent sets "
+                 f"({agree_all} of {len(compared)} in all)" if contradictions else
+                 f"{n_broke} broke; same outcome as the study for {agree} of {len(compared)} sets" if len(compared)
                  else f"{n_broke} of {len(micro_macro)} sets broke"),
-        "verdict": ("reproduced" if agree == len(compared) else "partly reproduced" if agree else "not reproduced")
-        if len(compared) else not_applicable("no set with a study value"),
+        "uncertainty": measured + (f"; outcome changes with the seed for {', '.join(sorted(flips))}" if flips else ""),
+        **ranges,
+        "verdict": verdict,
+        "test": "scored on the study's consistent sets (its identical sets with different outcomes left out, found "
+                "by equal density, micro E, nu, cohesion and tan): reproduced if every one has the study's outcome, "
+                "partly if some, not reproduced if none; undecided if sets whose outcome changes with the seed "
+                "change the verdict",
         "note": "the strain cap (5 %) is the study's total platen travel; a set that has not failed by then "
-                "counts as not broken, as in the study's limited simulation time",
+                "counts as not broken, as in the study's limited simulation time"
+                + (f"; differing consistent sets: {', '.join(sorted(set(consistent.set_id) - agreeing))}"
+                   if len(consistent) and agree < len(consistent) else ""),
     })
     return claims_frame(rows)
 
@@ -358,7 +624,11 @@ def plot_young(micro_macro, path):
 
 
 def main():
-    args = table_parser(__doc__).parse_args()
+    parser = table_parser(__doc__)
+    parser.add_argument("--scatter", default=None,
+                        help="seed-scatter table (analysis/uncertainty.py); absent or missing: none measured")
+    args = parser.parse_args()
+    scatter = SeedScatter.from_csv(args.scatter)
 
     macro_ref, potential_ref, kinetic_ref = study_tables(args.reference)
     results = [uniaxial.analyse(p) for p in args.records]
@@ -367,7 +637,7 @@ def main():
                           [r["set_id"] for r in results if study_twin(r, macro_ref) is not None])
     write_table(micro_macro, f"{args.tables}/uniaxial_micro_macro.csv", f"{args.tables}/uniaxial_micro_macro.md")
     write_table(energy, f"{args.tables}/uniaxial_energy_shares.csv", f"{args.tables}/uniaxial_energy_shares.md")
-    write_table(claims(micro_macro, energy), f"{args.tables}/uniaxial_claims.csv")
+    write_table(claims(micro_macro, energy, scatter=scatter), f"{args.tables}/uniaxial_claims.csv")
 
     records = [read_record(p) for p in args.records]
     for density in (940, 2260):

@@ -132,9 +132,12 @@ stretching:                       # uniaxial stretching, study Section 4.4, Tabl
   classifier: {window: 0.05, main_drop: 0.5, burst: 0.3, pre_peak: 0.2, noise: 0.15}   # analysis/stretching.py
 
 brazilian:                        # Brazilian disc test, study Section 4.3 and Table 8 (docs/brazilian.md)
-  # One run each. brazilian_g741 (Rmax/Rmin 7.41, the study's largest: 12,601 GenGeo particles, dt set by Rmin 67.5 um)
-  # is left out of the default: it alone would take about as long as the rest of `make study` (some 50,000 steps
-  # at about 25 ms each on a free core). Add it here to run the study's full range.
+  # One run each. brazilian_g741 (Rmax/Rmin 7.41, the study's largest: 12,601 GenGeo particles, dt set by Rmin 67.5
+  # um) is left out of the default for time: on 18 Dec 2026 it peaked (22.4 kN, d/D 0.016) after about 11,200 steps and
+  # 12 minutes of a shared core, then held above 90 % of its peak to step 13,760 (d/D 0.022, 30 minutes), each step
+  # ~5 x costlier as ESyS's rule refreshes every bond near breaking; its stop (load < 20 % of the peak, or d/D 0.1)
+  # lay some 35,000 steps and hours further (README "Verdicts that can fail"). The claims say they were judged over
+  # 2-5 only; config/paper.yaml (and brazilian.packings extended) cover the study's 2-7.41.
   packings: [brazilian_g200, brazilian_g250, brazilian_g333, brazilian_g500]
   study_rmax: 2.0e-4              # the study's fixed Rmax (m); tables give each run's Rmin at the study's scale
   units: {young_to_Pa: 1.0e+6, cohesion_to_Pa: 1.0e+6}   # Table 8 youngsModulus and cohesion read in MPa
@@ -260,6 +263,18 @@ calving:
     main_event_fraction: 0.25     # main event: first to last sample with |a| >= this x the receiver's peak
     onset_threshold_g: 0.1        # onset: first sample after the trigger with |a| >= this x g (every receiver)
 
+uncertainty:
+  # The seed scatter every verdict carries (rules/uncertainty.smk, `snakemake uncertainty`; in the default target, as
+  # the claims tables read it): these runs of the default study again on GenGeo packings of seeds 2 and 3 (calving:
+  # the ice slab; the settled water is the default's). A case without its own seeds takes the largest relative
+  # scatter measured in its scene (analysis/uncertainty.py). Chosen for cost: the discs up to g333 (g500 and g741
+  # would add 7 and 20 core-minutes), two stretching models (each plate of another seed costs GenGeo 3-4 minutes).
+  seeds: [2, 3]
+  uniaxial_compression: [d2260_t07, d940_t11]   # a brittle set of each density (macro E, nu, energy shares)
+  brazilian: [brazilian_g200, brazilian_g250, brazilian_g333]
+  stretching: [A_v5, G_v5]                      # the weakest and the stiffest model at Table 11's first velocity
+  calving: [h5_L10]
+
 ladder:
   # Error against run time (issue 6; `snakemake ladder`, not in the default target): one run per scene,
   # each axis varied alone around the default config (radius scale 1, the scene's dt_fraction, rate 1),
@@ -353,3 +368,30 @@ calibration: {}
   # parameters from target macro properties, GrainLearning proposing each iteration's samples and Snakemake running
   # them through the scenes' own rules. None here: the worked examples are config/calibration_identify.yaml and
   # config/calibration_sandstone.yaml (snakemake calibrate --configfile config/calibration_identify.yaml).
+
+sample_size:
+  # The headline at the study's resolution (issue 21 item 4; rules/sample_size.smk, `snakemake sample_size`, not in the
+  # default target; docs/sample_size.md): one set, elastic only, on GenGeo cylinders of Rmax/Rmin 10 whose radius is
+  # `sizes` x Rmax (height 4 x radius, the study's 2:1), in YADE and ESyS; macro E / micro E extrapolated in
+  # 1/(radius/Rmax) to the study's 16.7 (radius 50 mm, Rmax 3 mm). Packings: GenGeo at gengeo.defaults.
+  set_id: d2260_t04               # E 1e5 MPa, nu 0.25 as d2260_t07 (the same elastic set) but C/E 0.1: no bond breaks
+                                  # by strain 1e-3, and v/c 2e-4 (t07: 1e-4 and 1.5 % of its bonds broken at 1e-3)
+  overrides: {strain_cap: 1.0e-3, records_per_transit: 4}   # elastic: the fit window (10-50 % of the last stress) is
+                                  # strain 1e-4 to 5e-4; t07 capped at 1e-3 gave macro/micro E 2.555 against 2.547 to failure
+  radius_range: [7.5e-4, 7.5e-3]  # Rmax/Rmin 10, as uniaxial_ratio10 (its packing is the 3.3333333 one)
+  sizes: [3.3333333, 5.0, 6.6666667]   # cylinder radius / Rmax (dims rounded to 1 um: 0.025, 0.0375, 0.05 m)
+  height_over_radius: 4.0
+  seed: 1
+  engines: [yade, esys]
+  study_radius_over_rmax: 16.6666667   # the study: radius 50 mm, Rmax 3 mm
+  tolerance: 0.15                 # 'reproduced': the study's 4.85 within our extrapolation x (1 +- 0.15) +- its 95 % half-width
+  gengeo_counts:                  # GenGeo count density against insert_fails (results/tables/gengeo_count_density.csv)
+    size: 3.3333333               # the cylinder packed (radius / Rmax), at radius_range
+    insert_fails: [3, 10, 12, 15, 20, 30, 100, 300, 1000]
+    old_seeding: [0, 1]           # GenGeo's seeding of the boundary: 0 new (the workflow's pin), 1 old
+    study_dims: [0.05, 0.2]
+    study_radius_range: [3.0e-4, 3.0e-3]
+    study_count: 1.0e+5
+    study_insert_fails: [10, 12, 15, 20, 30]   # GenGeo also fills the study's own cylinder (0.05 x 0.2 m, 0.3-3 mm)
+  count_test: {insert_fails: [10, 12]}  # YADE at the smallest size on these insert_fails' packings: they bracket the
+                                  # study's count density (x 125: 49,250 and 174,000 particles in its cylinder)

@@ -438,6 +438,18 @@ properties:
               mass: {type: string, enum: [density, geo]}
               clamp_k_factor: {type: number, exclusiveMinimum: 0}
               bond_tolerance: {type: [number, "null"], exclusiveMinimum: 0, description: "model units; null: the .geo's bonds"}
+  uncertainty:
+    # The seed scatter (rules/uncertainty.smk; in the default target): cases of the default study rerun on GenGeo
+    # packings of other seeds. Cases are checked against each scene's runs before any job starts.
+    type: object
+    additionalProperties: false
+    required: [seeds]
+    properties:
+      seeds: {type: array, uniqueItems: true, items: {type: integer, minimum: 0}, description: "GenGeo seeds besides the packings' own"}
+      uniaxial_compression: {type: array, uniqueItems: true, items: {type: string}, description: set_id values}
+      brazilian: {type: array, uniqueItems: true, items: {type: string}, description: discs of brazilian.packings}
+      stretching: {type: array, uniqueItems: true, items: {type: string, pattern: "^[A-Za-z0-9]+_v[0-9.]+$"}, description: "stretching run ids, <model>_v<mm/s>"}
+      calving: {type: array, uniqueItems: true, items: {type: string, pattern: "^h[0-9.]+_L[0-9.]+$"}, description: "calving scenarios h<height>_L<overhang>"}
   radius_ratio:
     # Compression sets on GenGeo cylinders of several Rmax/Rmin (rules/radius_ratio.smk; `snakemake radius_ratio`).
     # Names are checked against `packings` and the parameter sets when its target is requested.
@@ -447,6 +459,41 @@ properties:
     properties:
       packings: {type: array, items: {type: string}, minItems: 1, uniqueItems: true, description: names in packings}
       sets: {type: array, items: {type: string}, minItems: 1, uniqueItems: true, description: set_id values}
+  sample_size:
+    # The headline at the study's resolution (rules/sample_size.smk; `snakemake sample_size`, docs/sample_size.md).
+    # set_id is checked against the parameter sets when its target is requested.
+    type: object
+    additionalProperties: false
+    required: [set_id, radius_range, sizes, height_over_radius, seed, engines, study_radius_over_rmax, tolerance]
+    properties:
+      set_id: {type: string, description: a set_id of uniaxial_compression.parameter_sets}
+      overrides: {type: object, description: "compression run keys replaced in every run (e.g. strain_cap)"}
+      radius_range: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2, description: "[rmin, rmax] in m"}
+      sizes: {type: array, items: {type: number, exclusiveMinimum: 0.5, maximum: 100}, minItems: 1, uniqueItems: true, description: cylinder radius / Rmax}
+      yade_sizes: {type: array, items: {type: number, exclusiveMinimum: 0.5, maximum: 100}, uniqueItems: true, description: "YADE's sizes (default: sizes)"}
+      esys_sizes: {type: array, items: {type: number, exclusiveMinimum: 0.5, maximum: 100}, uniqueItems: true, description: "ESyS's sizes (default: sizes)"}
+      height_over_radius: {type: number, exclusiveMinimum: 0, maximum: 100}
+      seed: {type: integer, minimum: 0}
+      engines: {type: array, items: {enum: [yade, esys]}, uniqueItems: true}
+      study_radius_over_rmax: {type: number, exclusiveMinimum: 0}
+      tolerance: {type: number, minimum: 0, maximum: 1, description: "relative tolerance of the verdict (besides the 95 % half-width)"}
+      gengeo_counts:
+        type: object
+        additionalProperties: false
+        required: [size, insert_fails, old_seeding, study_dims, study_radius_range, study_count]
+        properties:
+          size: {type: number, exclusiveMinimum: 0.5, maximum: 100, description: cylinder radius / Rmax of the packed cylinder}
+          insert_fails: {type: array, items: {type: integer, minimum: 1}, minItems: 1, uniqueItems: true}
+          old_seeding: {type: array, items: {enum: [0, 1]}, minItems: 1, uniqueItems: true}
+          study_dims: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2, description: "the study's cylinder radius, height (m)"}
+          study_radius_range: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 2, maxItems: 2}
+          study_count: {type: number, exclusiveMinimum: 0}
+          study_insert_fails: {type: array, items: {type: integer, minimum: 1}, uniqueItems: true, description: "insert_fails at which the study's own cylinder is packed too"}
+      count_test:
+        type: object
+        additionalProperties: false
+        properties:
+          insert_fails: {type: array, items: {type: integer, minimum: 1}, uniqueItems: true, description: "GenGeo insert_fails of YADE's extra runs at the smallest size"}
   stability:
     # Numerical-stability sweep (rules/stability.smk, docs/stability.md): short compression runs per case
     # at each dt factor. Parameter ranges of base and cases: definitions.params below.

@@ -79,3 +79,10 @@ stability:                        # a 2-run sweep on the smoke cylinder: one sta
   run_cases: [stiff]
   dt_factors: [0.5, 2.0]
   max_steps: 3000
+
+uncertainty:                      # one other seed of one compression set and one disc (tests/test_uniaxial_workflow.py)
+  seeds: [8]
+  uniaxial_compression: [d2260_t07]
+  brazilian: [brazilian_g200]
+  stretching: []
+  calving: []

@@ -10,9 +10,10 @@ from plan.scenes import SCENES
 
 
 # Earlier studies whose claims tables are kept as they were committed (results/tables/<folder>/), oldest first: the
-# last run on our grown packings, and the last on GenGeo's with YADE's own conventions (engine_model yade, issue 20).
-CLAIMS_STAGES = (("grown packer", "grown_packer"), ("YADE model", "yade_model"))
-MODEL_LABELS = {"esys": "ESyS model", "yade": "YADE model now"}
+# last run on our grown packings, the last on GenGeo's with YADE's own conventions (engine_model yade, issue 20), and
+# the last on the study's model with the R^2- and count-based tests and no uncertainty (before issue 21).
+CLAIMS_STAGES = (("grown packer", "grown_packer"), ("YADE model", "yade_model"), ("ESyS model", "esys_model"))
+MODEL_LABELS = {"esys": "now", "yade": "YADE model now"}
 
 
 def claims_stages(config):

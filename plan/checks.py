@@ -104,6 +104,10 @@ def validate_config(config, ladder=True):
         problems += stability_problems(config)
     if not problems:
         problems += calibration_problems(config)
+    if not problems:
+        from plan import uncertainty
+
+        problems += uncertainty.problems(config)
     if problems:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(problems))
 
@@ -421,3 +425,26 @@ def require(study, config):
     problems = check(config)
     if problems:
         raise ConfigError(f"invalid configuration for {what}:\n  " + "\n  ".join(problems))
+
+
+def sample_size_problems(config):
+    """Cross-key rules of the sample-size study: a set that exists, rmin <= rmax, GenGeo (ESyS reads the .geo)."""
+    spec = config.get("sample_size") or {}
+    problems = []
+    sets = uniaxial_compression.parameter_sets(config, selected=False).index
+    if spec.get("set_id") not in sets:
+        problems.append(f"config key 'sample_size.set_id': {spec.get('set_id')!r} is not a set_id of "
+                        f"uniaxial_compression.parameter_sets; set it to one of {list(sets)}")
+    rmin, rmax = spec.get("radius_range", [1.0, 1.0])
+    if not 0 < rmin <= rmax:
+        problems.append(f"config key 'sample_size.radius_range': {[rmin, rmax]} must satisfy 0 < rmin <= rmax")
+    unknown = sorted(set(spec.get("overrides") or {}) - set(uniaxial_compression.RUN_KEYS))
+    if unknown:
+        problems.append(f"config key 'sample_size.overrides': {unknown} are not compression run keys "
+                        f"({', '.join(uniaxial_compression.RUN_KEYS)})")
+    if "esys" in spec.get("engines", []) and not config.get("engine_comparison", {}).get("esys"):
+        problems.append("config key 'engine_comparison.esys' is missing: sample_size's ESyS runs take its settings")
+    return problems
+
+
+DEFERRED["sample_size"] = ("`snakemake sample_size`", sample_size_problems)

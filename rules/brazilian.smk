@@ -33,7 +33,9 @@ rule brazilian_tables:
     # Scaling table (Pmax, d_c, Epot(d_c), sigma_t, nucleation site per Rmin), claims and Figs. 17, 19-23.
     input:
         records=brazilian.records(config),
-        code=["analysis/brazilian.py", "analysis/brazilian_tables.py"],
+        code=["analysis/brazilian.py", "analysis/brazilian_tables.py", "analysis/tables.py", "analysis/claim_stats.py",
+              "analysis/uncertainty.py"],
+        scatter=get_seed_scatter,
     output:
         scaling=f"{RESULTS}/tables/brazilian_scaling.csv",
         scaling_md=f"{RESULTS}/tables/brazilian_scaling.md",
@@ -46,6 +48,9 @@ rule brazilian_tables:
         disc_figure=f"{RESULTS}/figures/brazilian_broken_disc.png",
     params:
         python=PYTHON,
+        scatter=scatter_arg,
+        ladder=ladder_arg,
+        ladder_digest=ladder_digest,
         tables=lambda wildcards, output: os.path.dirname(output.scaling),
         figures=lambda wildcards, output: os.path.dirname(output.load_figure),
     log:
@@ -56,4 +61,4 @@ rule brazilian_tables:
         **resources_for("tables"),
     shell:
         "{params.python} -m analysis.brazilian_tables --records {input.records}"
-        " --tables {params.tables} --figures {params.figures} > {log} 2>&1"
+        " --tables {params.tables} --figures {params.figures} {params.scatter} {params.ladder} > {log} 2>&1"

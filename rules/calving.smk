@@ -57,7 +57,9 @@ rule calving_tables:
     input:
         records=calving.records(config),
         study=reference_files(config, "table14_calving_water_receivers.csv", "table15_calving_glacier_receivers.csv"),
-        code=["analysis/calving.py", "analysis/calving_tables.py"],
+        code=["analysis/calving.py", "analysis/calving_tables.py", "analysis/tables.py", "analysis/claim_stats.py",
+              "analysis/uncertainty.py"],
+        scatter=get_seed_scatter,
     output:
         receivers=f"{RESULTS}/tables/calving_receivers.csv",
         receivers_md=f"{RESULTS}/tables/calving_receivers.md",
@@ -70,6 +72,9 @@ rule calving_tables:
         tables=lambda wildcards, output: os.path.dirname(output.claims),
         figures=lambda wildcards, output: os.path.dirname(output.figures[0]),
         python=PYTHON,
+        scatter=scatter_arg,
+        ladder=ladder_arg,
+        ladder_digest=ladder_digest,
         **(calving.analysis_params(config) if enabled(config, "calving") else {"main_event_fraction": 0, "onset_threshold": 0}),
     log:
         f"{RESULTS}/logs/calving_tables.log",
@@ -80,4 +85,4 @@ rule calving_tables:
     shell:
         "{params.python} -m analysis.calving_tables --records {input.records} --reference {params.reference}"
         " --tables {params.tables} --figures {params.figures}"
-        " --main-event-fraction {params.main_event_fraction} --onset-threshold {params.onset_threshold} > {log} 2>&1"
+        " --main-event-fraction {params.main_event_fraction} --onset-threshold {params.onset_threshold} {params.scatter} {params.ladder} > {log} 2>&1"

@@ -9,7 +9,7 @@ import sys
 
 sys.path.insert(0, workflow.basedir)
 from plan import (audit, brazilian, calibration, calving, engine_comparison, ladder, packings, radius_ratio,  # noqa: E402
-                  stability, stretching, uniaxial_compression)
+                  stability, stretching, uncertainty, uniaxial_compression)
 from plan.checks import require, validate_config  # noqa: E402
 from plan.config import enabled, resources, retries, study_reference_files as reference_files  # noqa: E402
 from plan.scenes import SCENES, study_outputs as study_targets  # noqa: E402
@@ -140,6 +140,48 @@ def get_ladder_params(scene):
 
 
 # ------------------------------------------------------------------------------------------------
+# Seed scatter (rules/uncertainty.smk): a case of the default study on the packing of another seed
+
+
+def get_uncertainty_packing(scene):
+    return lambda wildcards: uncertainty.packing_file(config, scene, wildcards.case, int(wildcards.seed))
+
+
+def get_uncertainty_params(scene):
+    return lambda wildcards: to_json(uncertainty.run_params(config, scene, wildcards.case, int(wildcards.seed)))
+
+
+def get_seed_scatter(wildcards=None):
+    """The seed-scatter table every claims table reads ([] when the config asks for no seeds)."""
+    return uncertainty.outputs(config)[:1]
+
+
+def ladder_arg(wildcards=None):
+    """--ladder for the table scripts whose claims carry the ladder's resolution error: the error-against-run-time
+    table as `snakemake ladder` left it on disk ('' without one). Not an input: the default target must not run the
+    ladder (ladder_digest makes a rerun ladder rerun these tables)."""
+    path = ladder.outputs(config)[0] if ladder.outputs(config) else ""
+    return f"--ladder {path}" if path and os.path.exists(path) else ""
+
+
+def ladder_digest(wildcards=None):
+    """The content hash of the ladder's table: a param, so that Snakemake's params trigger reruns a table that read it."""
+    import hashlib
+
+    path = ladder_arg().replace("--ladder ", "")
+    if not path:
+        return ""
+    with open(path, "rb") as f:
+        return hashlib.sha1(f.read()).hexdigest()[:12]
+
+
+def scatter_arg(wildcards, input):
+    """--scatter for a table script (nothing without a scatter table: its claims say 'no seed scatter measured')."""
+    scatter = getattr(input, "scatter", [])
+    return f"--scatter {scatter}" if scatter else ""
+
+
+# ------------------------------------------------------------------------------------------------
 # Engine comparison (rules/engine_comparison.smk): every ESyS run goes through esys_scripts/launch.py, its ranks on
 # `workers` cores of their own (the master's MPI wait spins otherwise, one core more per job), killed whole after
 # timeout_minutes.
@@ -234,3 +276,19 @@ def calibration_targets():
     if "calibrate" in sys.argv[1:]:
         require("calibrate", config)
     return calibration.outputs(config)
+
+
+# ------------------------------------------------------------------------------------------------
+# Sample size (rules/sample_size.smk): the compression run rules (YADE's and ESyS's) on the study's cylinders by size
+from plan import sample_size  # noqa: E402
+
+
+def get_sample_size_params(engine):
+    def params(wildcards):
+        require("sample_size", config)
+        return to_json(sample_size.run_params(config, engine, wildcards.packing_id, wildcards.set_id))
+    return params
+
+
+def get_sample_size_packing(ext="h5"):
+    return lambda wildcards: sample_size.packing_file(config, wildcards.packing_id, ext)

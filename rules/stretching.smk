@@ -35,7 +35,9 @@ rule stretching_tables:
         records=stretching.records(config),
         study=reference_files(config, "table10_stretching_k_to_young.csv", "table11_stretching_strength_MPa.csv",
                                     "table12_stretching_crack_types.csv"),
-        code=["analysis/stretching.py", "analysis/stretching_tables.py"],
+        code=["analysis/stretching.py", "analysis/stretching_tables.py", "analysis/tables.py", "analysis/claim_stats.py",
+              "analysis/uncertainty.py"],
+        scatter=get_seed_scatter,
     output:
         stretching.outputs(config),
     params:
@@ -44,6 +46,7 @@ rule stretching_tables:
         figures=lambda wildcards, output: os.path.dirname(output[-1]),
         analysis=to_json(stretching.analysis_params(config)),
         python=PYTHON,
+        scatter=scatter_arg,
     log:
         f"{RESULTS}/logs/stretching_tables.log",
     benchmark:
@@ -52,4 +55,4 @@ rule stretching_tables:
         **resources_for("tables"),
     shell:
         "{params.python} -m analysis.stretching_tables --records {input.records} --reference {params.reference}"
-        " --tables {params.tables} --figures {params.figures} --analysis {params.analysis:q} > {log} 2>&1"
+        " --tables {params.tables} --figures {params.figures} --analysis {params.analysis:q} {params.scatter} > {log} 2>&1"

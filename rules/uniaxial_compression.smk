@@ -35,7 +35,9 @@ rule uniaxial_compression_tables:
         study=reference_files(config, "table2_uniaxial_micro_macro_940.csv", "table4_uniaxial_micro_macro_2260.csv",
                                     "table6_uniaxial_potential_energy_shares.csv",
                                     "table7_uniaxial_kinetic_energy_shares.csv"),
-        code=["analysis/uniaxial_tables.py", "analysis/uniaxial.py", "analysis/tables.py"],
+        code=["analysis/uniaxial_tables.py", "analysis/uniaxial.py", "analysis/tables.py", "analysis/claim_stats.py",
+              "analysis/uncertainty.py"],
+        scatter=get_seed_scatter,
     output:
         micro_macro=report(f"{RESULTS}/tables/uniaxial_micro_macro.csv", caption="../report/uniaxial_compression.rst", category="Uniaxial compression", subcategory="tables"),
         micro_macro_md=f"{RESULTS}/tables/uniaxial_micro_macro.md",
@@ -51,6 +53,7 @@ rule uniaxial_compression_tables:
         tables=lambda wildcards, output: os.path.dirname(output.micro_macro),
         figures=lambda wildcards, output: os.path.dirname(output.young_figure),
         python=PYTHON,
+        scatter=scatter_arg,
     log:
         f"{RESULTS}/logs/uniaxial_compression_tables.log",
     benchmark:
@@ -59,4 +62,4 @@ rule uniaxial_compression_tables:
         **resources_for("tables"),
     shell:
         "{params.python} -m analysis.uniaxial_tables --records {input.records} --reference {params.reference}"
-        " --tables {params.tables} --figures {params.figures} > {log} 2>&1"
+        " --tables {params.tables} --figures {params.figures} {params.scatter} > {log} 2>&1"

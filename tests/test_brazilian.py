@@ -161,7 +161,8 @@ def test_smoke_tables_claims_and_figures(brazilian_smoke):
         assert row.study_rmin_m == pytest.approx(rec.params["radius_range"][0] * 0.4, rel=1e-9)
         assert row.wall_seconds > 0
     claims = pd.read_csv(brazilian_smoke / "tables" / "brazilian_claims.csv")
-    assert set(claims.verdict) <= VERDICTS
+    # 'undecided (why)' when the data (or their seed scatter) cannot tell the claim from its alternative
+    assert all(v in VERDICTS or v.startswith("undecided (") for v in claims.verdict)
     assert len(claims) >= 6
     assert claims.claim.str.contains("1/Rmin").any()
     # two discs cannot test a linear fit

@@ -22,6 +22,11 @@ TARGETS = ["tables/calving_receivers.csv", "tables/calving_receivers.md", "table
 VERDICTS = {"reproduced", "partly reproduced", "not reproduced", "not testable here"}
 
 
+def verdict_ok(v):
+    """The verdict words of analysis/tables.py (undecided and not applicable carry their why)."""
+    return v in VERDICTS or v.startswith(("undecided (", "not applicable ("))
+
+
 @pytest.mark.parametrize("rate_hz", [200.0, 1000.0])
 def test_receiver_on_free_falling_particle_reads_g(rate_hz):
     r = run_yade_json("yade_scripts/calving_free_fall.py", rate_hz, 9.4e-5)
@@ -163,7 +168,7 @@ def test_smoke_tables_have_their_rows(calving_smoke):
     # compare with (issue 14); every other claim keeps the four verdicts
     contact = claims.claim.str.startswith("Contact time")
     assert claims.verdict[contact].tolist() == ["not applicable (no fall height of the study's: 3, 5, 10 m)"]
-    assert set(claims.verdict[~contact]) <= VERDICTS
+    assert all(map(verdict_ok, claims.verdict[~contact]))
     assert (calving_smoke / "tables" / "calving_receivers.md").read_text().count("\n") >= 12
     for name in ("seismograms_h1_L2", "snapshots_h1_L2", "surface_attenuation", "impact_times", "onset_times"):
         assert (calving_smoke / "figures" / f"calving_{name}.png").stat().st_size > 10000

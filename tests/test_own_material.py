@@ -84,7 +84,9 @@ def test_own_sets_none_break(tmp_path):
     assert claim(claims, "linear kinetic energy dominates").verdict == NO_BREAK
     assert claim(claims, "which samples break").verdict == "not applicable (no set with a study value)"
     assert claim(claims, "(constant of that proportionality)").verdict == "not applicable (no set with a study value)"
-    assert claim(claims, "macro Young's modulus is proportional").verdict == "reproduced"
+    # three sets: the slope's t interval (1 dof) may be too wide to show the equivalence with 1 +- 0.05
+    proportional = claim(claims, "macro Young's modulus is proportional").verdict
+    assert proportional == "reproduced" or proportional.startswith("undecided ("), proportional
     assert not claims.verdict.str.contains("nan").any()
 
 

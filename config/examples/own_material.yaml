@@ -27,3 +27,7 @@ brazilian:
   cohesion: 200.0                   # MPa (brazilian.units.cohesion_to_Pa 1e6): cohesion/E = 0.005
   tan_angle: 1.0
   density: 2500.0                   # kg/m3
+
+uncertainty:                      # the seed scatter of one's own sets (config.yaml names the study's): one set, two seeds
+  uniaxial_compression: [ex_e40_c200]
+  brazilian: []
