@@ -266,9 +266,9 @@ calving:
 uncertainty:
   # The seed scatter every verdict carries (rules/uncertainty.smk, `snakemake uncertainty`; in the default target, as
   # the claims tables read it): these runs of the default study again on GenGeo packings of seeds 2 and 3 (calving:
-  # the ice slab; the settled water is the default's). A case without its own seeds takes the largest relative
-  # scatter measured in its scene (analysis/uncertainty.py). Chosen for cost: the discs up to g333 (g500 and g741
-  # would add 7 and 20 core-minutes), two stretching models (each plate of another seed costs GenGeo 3-4 minutes).
+  # the ice slab; the settled water is the default's). A case without its own seeds takes its scene's pooled relative
+  # scatter (rms over the cases measured; analysis/uncertainty.py). Chosen for cost: the discs up to g333 (g500's two
+  # seeds would add about 8 core-minutes), two stretching models (a plate of another seed costs GenGeo 3-4 minutes).
   seeds: [2, 3]
   uniaxial_compression: [d2260_t07, d940_t11]   # a brittle set of each density (macro E, nu, energy shares)
   brazilian: [brazilian_g200, brazilian_g250, brazilian_g333]

@@ -412,21 +412,6 @@ def calibrate_problems(config):
             "(README \"Calibration\")"]
 
 
-# The optional studies' rules, checked when one of their jobs (or target) is requested: target -> (its name, the check).
-DEFERRED = {"ladder": ("the ladder (`snakemake ladder`)", ladder_problems),
-            "radius_ratio": ("`snakemake radius_ratio`", radius_ratio_problems),
-            "engine_comparison": ("`snakemake engine_comparison`", engine_problems),
-            "calibrate": ("`snakemake calibrate`", calibrate_problems)}
-
-
-def require(study, config):
-    """Raise ConfigError if the config does not fit the optional study's runs."""
-    what, check = DEFERRED[study]
-    problems = check(config)
-    if problems:
-        raise ConfigError(f"invalid configuration for {what}:\n  " + "\n  ".join(problems))
-
-
 def sample_size_problems(config):
     """Cross-key rules of the sample-size study: a set that exists, rmin <= rmax, GenGeo (ESyS reads the .geo)."""
     spec = config.get("sample_size") or {}
@@ -447,4 +432,17 @@ def sample_size_problems(config):
     return problems
 
 
-DEFERRED["sample_size"] = ("`snakemake sample_size`", sample_size_problems)
+# The optional studies' rules, checked when one of their jobs (or target) is requested: target -> (its name, the check).
+DEFERRED = {"ladder": ("the ladder (`snakemake ladder`)", ladder_problems),
+            "radius_ratio": ("`snakemake radius_ratio`", radius_ratio_problems),
+            "engine_comparison": ("`snakemake engine_comparison`", engine_problems),
+            "calibrate": ("`snakemake calibrate`", calibrate_problems),
+            "sample_size": ("`snakemake sample_size`", sample_size_problems)}
+
+
+def require(study, config):
+    """Raise ConfigError if the config does not fit the optional study's runs."""
+    what, check = DEFERRED[study]
+    problems = check(config)
+    if problems:
+        raise ConfigError(f"invalid configuration for {what}:\n  " + "\n  ".join(problems))

@@ -41,16 +41,13 @@ def packing_file(config, name, ext="h5"):
 
 def specs(config):
     """packing id -> resolved spec of every packing a rule may make: the config's, the ladder rungs', the engine
-    comparison's and the seed scatter's other seeds."""
-    from plan import engine_comparison, ladder, uncertainty
+    comparison's and the seed scatter's other seeds, and the sample-size study's cylinders."""
+    from plan import engine_comparison, ladder, sample_size, uncertainty
 
     out = {packing_id(config, spec): resolved(config, spec) for spec in config["packings"].values()}
-    for spec in ladder.packing_specs(config) + engine_comparison.packing_specs(config) + uncertainty.packing_specs(config):
-        out[packing_id(config, spec)] = spec
-    from plan import sample_size  # the sample-size study's cylinders (issue 21 item 4)
-
-    for spec in sample_size.packing_specs(config):
-        out.setdefault(packing_id(config, spec), spec)
+    for study in (ladder, engine_comparison, uncertainty, sample_size):
+        for spec in study.packing_specs(config):
+            out.setdefault(packing_id(config, spec), spec)
     return out
 
 

@@ -9,7 +9,7 @@ import sys
 
 sys.path.insert(0, workflow.basedir)
 from plan import (audit, brazilian, calibration, calving, engine_comparison, ladder, packings, radius_ratio,  # noqa: E402
-                  stability, stretching, uncertainty, uniaxial_compression)
+                  sample_size, stability, stretching, uncertainty, uniaxial_compression)
 from plan.checks import require, validate_config  # noqa: E402
 from plan.config import enabled, resources, retries, study_reference_files as reference_files  # noqa: E402
 from plan.scenes import SCENES, study_outputs as study_targets  # noqa: E402
@@ -280,8 +280,6 @@ def calibration_targets():
 
 # ------------------------------------------------------------------------------------------------
 # Sample size (rules/sample_size.smk): the compression run rules (YADE's and ESyS's) on the study's cylinders by size
-from plan import sample_size  # noqa: E402
-
 
 def get_sample_size_params(engine):
     def params(wildcards):
