@@ -15,6 +15,12 @@ import os
 import pandas as pd
 
 CLAIM_COLUMNS = ["claim", "study", "ours", "uncertainty", "range_study", "range_ours", "verdict", "test", "note"]
+VERDICTS = ("reproduced", "partly reproduced", "not reproduced", "not testable here")
+
+
+def is_verdict(text):
+    """One of the verdict words above, or 'undecided (why)' / 'not applicable (why)'."""
+    return text in VERDICTS or text.startswith(("undecided (", "not applicable ("))
 
 
 def write_table(frame, csv_path, md_path=None, float_format="%.4g", markdown=None):

@@ -21,6 +21,7 @@ from analysis.claim_stats import SEED_SD_FACTOR
 from analysis.tables import write_table
 
 COLUMNS = ["scene", "case", "quantity", "seeds", "values", "n", "mean", "sd", "rel_sd"]
+RUN_COST = {"wall_seconds", "cpu_seconds", "cpu_s", "loop_seconds", "packing_seconds"}  # the machine's, not the seed's
 
 
 class SeedScatter:
@@ -85,6 +86,8 @@ class SeedScatter:
 def _numeric(row, prefix=""):
     out = {}
     for key, value in row.items():
+        if key in RUN_COST:
+            continue
         if isinstance(value, (bool, np.bool_)):
             out[prefix + key] = float(value)
         elif isinstance(value, (int, float, np.integer, np.floating)) and math.isfinite(float(value)):

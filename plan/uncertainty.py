@@ -100,7 +100,8 @@ def problems(config):
         for case in cases(config, scene):
             if case not in known:
                 out.append(f"config key 'uncertainty.{scene}': {case!r} is not a run of the {scene} scene "
-                           f"(allowed: {', '.join(known)})")
+                           f"(allowed: {', '.join(known)}; config.yaml names the study's runs: a study of one's own "
+                           f"names its own, or [] for none)")
             else:
                 own.add(config["packings"][packing_name(config, scene, case)]["seed"])
     clash = sorted(own & set(seeds(config)))

@@ -17,10 +17,10 @@ sys.path.insert(0, ROOT)
 from analysis import brazilian  # noqa: E402
 from plan.checks import ConfigError, validate_config  # noqa: E402
 from analysis.records import read_record  # noqa: E402
+from analysis.tables import is_verdict  # noqa: E402
 
 TARGETS = ["tables/brazilian_scaling.csv", "tables/brazilian_scaling.md", "tables/brazilian_claims.csv"]
 FIGURES = ["load_displacement", "broken_bonds", "energies", "gamma", "scaling", "broken_disc"]
-VERDICTS = {"reproduced", "partly reproduced", "not reproduced", "not testable here"}
 
 
 def test_tensile_strength_is_eq26():
@@ -162,7 +162,7 @@ def test_smoke_tables_claims_and_figures(brazilian_smoke):
         assert row.wall_seconds > 0
     claims = pd.read_csv(brazilian_smoke / "tables" / "brazilian_claims.csv")
     # 'undecided (why)' when the data (or their seed scatter) cannot tell the claim from its alternative
-    assert all(v in VERDICTS or v.startswith("undecided (") for v in claims.verdict)
+    assert all(map(is_verdict, claims.verdict))
     assert len(claims) >= 6
     assert claims.claim.str.contains("1/Rmin").any()
     # two discs cannot test a linear fit

@@ -16,15 +16,10 @@ sys.path.insert(0, ROOT)
 from analysis import calving  # noqa: E402
 from plan.checks import ConfigError, validate_config  # noqa: E402
 from analysis.records import read_record  # noqa: E402
+from analysis.tables import is_verdict  # noqa: E402
 
 TARGETS = ["tables/calving_receivers.csv", "tables/calving_receivers.md", "tables/calving_impact.csv",
            "tables/calving_claims.csv"]
-VERDICTS = {"reproduced", "partly reproduced", "not reproduced", "not testable here"}
-
-
-def verdict_ok(v):
-    """The verdict words of analysis/tables.py (undecided and not applicable carry their why)."""
-    return v in VERDICTS or v.startswith(("undecided (", "not applicable ("))
 
 
 @pytest.mark.parametrize("rate_hz", [200.0, 1000.0])
@@ -168,7 +163,7 @@ def test_smoke_tables_have_their_rows(calving_smoke):
     # compare with (issue 14); every other claim keeps the four verdicts
     contact = claims.claim.str.startswith("Contact time")
     assert claims.verdict[contact].tolist() == ["not applicable (no fall height of the study's: 3, 5, 10 m)"]
-    assert all(map(verdict_ok, claims.verdict[~contact]))
+    assert all(map(is_verdict, claims.verdict[~contact]))
     assert (calving_smoke / "tables" / "calving_receivers.md").read_text().count("\n") >= 12
     for name in ("seismograms_h1_L2", "snapshots_h1_L2", "surface_attenuation", "impact_times", "onset_times"):
         assert (calving_smoke / "figures" / f"calving_{name}.png").stat().st_size > 10000

@@ -20,6 +20,9 @@ NO_BREAK = "not applicable (no set broke: no breaking range)"
 def own_config(tmp_path, sets=None, extra=""):
     """An override config (`extra` YAML, plus the own sets CSV with sets: all) and the results dir of this test."""
     config = yaml.safe_load(extra) or {}
+    # the seed scatter of config.yaml names the study's runs (a study of one's own names its own: README "Your own
+    # material"); none here, for time: tests/test_uncertainty.py runs it on the smoke study
+    config.setdefault("uncertainty", {"seeds": []})
     if sets is not None:
         csv = tmp_path / "own_sets.csv"
         csv.write_text(HEADER + "".join(f"{row}\n" for row in sets))

@@ -19,14 +19,11 @@ sys.path.insert(0, ROOT)
 from analysis import stretching  # noqa: E402
 from plan.checks import ConfigError, validate_config  # noqa: E402
 from analysis.records import read_record  # noqa: E402
+from analysis.tables import is_verdict  # noqa: E402
 
 SCRIPT = os.path.join(ROOT, "tests", "yade", "two_sphere_nrot.py")
-VERDICTS = {"reproduced", "partly reproduced", "not reproduced", "not testable here"}
 
 
-def verdict_ok(v):
-    """The verdict words of analysis/tables.py (undecided and not applicable carry their why)."""
-    return v in VERDICTS or v.startswith(("undecided (", "not applicable ("))
 FIGURES = ["k_to_young", "stress_strain", "kinetic_energy", "potential_energy", "bonds", "broken_bonds",
            "max_energies", "snapshots"]
 TABLES = ["k_to_young", "strength", "crack_types"]
@@ -257,7 +254,7 @@ def test_smoke_tables_claims_and_figures(stretching_smoke):
     assert (cracks.crack_clusters >= 1).all()
     assert cracks.loc[(cracks.model == "A") & (cracks.velocity_mm_s == 50), "crack_type_study"].item() == "I"
     claims = pd.read_csv(t / "stretching_claims.csv")
-    assert all(map(verdict_ok, claims.verdict)) and len(claims) >= 7
+    assert all(map(is_verdict, claims.verdict)) and len(claims) >= 7
     for name in FIGURES:
         path = stretching_smoke / "figures" / f"stretching_{name}.png"
         assert path.stat().st_size > 5000, path

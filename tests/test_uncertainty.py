@@ -61,6 +61,7 @@ def test_smoke_seed_scatter(smoke_results):
     """Real runs: the smoke cylinder and disc on GenGeo seed 8 beside the smoke study's own."""
     table = pd.read_csv(smoke_results / "tables" / "seed_scatter.csv", dtype={"seeds": str})
     assert list(table.columns) == COLUMNS
+    assert not table.quantity.isin(["wall_seconds", "cpu_seconds"]).any()  # a run's cost is no result of its seed
     young = table[(table.scene == "uniaxial_compression") & (table.quantity == "macro_over_micro_young")].iloc[0]
     assert young["case"] == "d2260_t07" and young.n == 2 and young.seeds == "7 8"
     # two packings of one recipe give two different samples: a scatter, but a small one for a modulus
