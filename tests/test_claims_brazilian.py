@@ -48,7 +48,7 @@ def discs(g=G, pmax=None, epot=None, d_c=None, rel=0.01, seed=1, **per_run):
 
 
 def scatter(rel):
-    """A seed-scatter table with relative sd rel[quantity] at g200 (the other discs take the worst)."""
+    """A seed-scatter table with relative sd rel[quantity] at g200 (the other discs take its pooled one)."""
     rows = [{"scene": "brazilian", "case": "brazilian_g200", "quantity": q, "seeds": "1 2 3", "values": "", "n": 3,
              "mean": m, "sd": r * m, "rel_sd": r} for q, (m, r) in rel.items()]
     return SeedScatter.from_rows(rows)
