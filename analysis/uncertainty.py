@@ -79,6 +79,14 @@ class SeedScatter:
         cases = ", ".join(f"{c} {100 * v:.1f} %" for c, v in zip(f["case"], f.rel_sd))
         return f"seed sd {100 * self.rel_sd(scene, quantity):.1f} % (pooled over {cases}; {int(f.n.max())} seeds each)"
 
+    def band_note(self, scene, quantity, what, without="no band: decided on the values alone"):
+        """A claim's `uncertainty` text: the seed scatter of `quantity` and `what` the verdict did with it, or
+        `without` when nothing was measured."""
+        text = self.text(scene, quantity)
+        if not len(self) or text.startswith("no seed scatter"):
+            return f"{quantity}: no seed scatter measured (snakemake uncertainty); {without}"
+        return f"{quantity}: {text}; band = {SEED_SD_FACTOR:g} sd; {what}"
+
     def __len__(self):
         return len(self.frame)
 

@@ -194,13 +194,8 @@ def _scatter(scatter):
     return scatter
 
 
-def _uncertainty(scatter, quantity, what, without="no band: decided on the values alone"):
-    """What a verdict's band was made from: the seed scatter of `quantity` and `what` was done with it, or
-    `without` when nothing was measured."""
-    text = scatter.text(SCENE, quantity)
-    if not len(scatter) or text.startswith("no seed scatter"):
-        return f"{quantity}: no seed scatter measured (snakemake uncertainty); {without}"
-    return f"{quantity}: {text}; band = {SEED_SD_FACTOR:g} sd; {what}"
+def _uncertainty(scatter, quantity, *args):
+    return scatter.band_note(SCENE, quantity, *args)
 
 
 def _key(row):
