@@ -29,6 +29,7 @@ include: "rules/radius_ratio.smk"
 include: "rules/engine_comparison.smk"
 include: "rules/sample_size.smk"  # issue 21 item 4 (uses the ESyS rule above); `snakemake sample_size`
 include: "rules/calibration.smk"
+include: "rules/calving_cohesion.smk"  # issue 22 item 2: the ice cohesion of the design goals; `snakemake calving_cohesion`
 
 
 rule all:

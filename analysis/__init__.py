@@ -13,6 +13,7 @@ Across scenes:
     packings_table               every packing beside the study's count
     radius_ratio                 macro/micro E against Rmax/Rmin
     sample_size                  macro/micro E against cylinder radius / Rmax, extrapolated to the study's size
+    calving_cohesion             the ice cohesion meeting the calving design goals (Section 5.2), and the choice
     engine_comparison            ESyS-Particle beside YADE on the same packings
     error_vs_runtime             the resolution ladder's errors against run time
     stability_tables, energy_balance   the stability sweep; where the walls' work went

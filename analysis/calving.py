@@ -61,17 +61,17 @@ def window(time, magnitude, fraction, start=-np.inf):
     return float(time[above[0]]), float(time[above[-1]]), peak
 
 
-def receiver_metrics(record, main_event_fraction, onset_threshold):
+def receiver_metrics(record, main_event_fraction, onset_fraction):
     """One dict per receiver: range, peak, main event window, onset and peak time after its trigger, distance.
 
     Range (acc_min, acc_max) over all components and the whole record after release, as the study's
     Tables 14-15 ("regardless of direction"). Main event: first to last sample with |a| >= fraction x
-    the peak |a|. Trigger: for the water the first contact of the ice with the water, for the ice the
-    release (t = 0: the overhang loses its support and loads the root at once; the first bond breaks a
-    few samples later, when the release wave has already crossed the main body). Onset: first sample at or after the trigger with |a| >=
-    `onset_threshold` (m/s2, the same for every receiver, so that a receiver with a large peak is not
-    timed later than one with a small peak). Peak time: when |a| is largest after the trigger (the
-    arrival of the main shock). Distance: water receivers from the first-contact point (horizontal),
+    the peak |a|. Trigger: for the water the first contact of the ice with the water, for the ice the first bond
+    broken after release (`t_crack`: the fracture, not the release, is the ice's source). Onset: first sample at or
+    after the trigger with |a| >= `onset_fraction` x the receiver's own peak after the trigger, the time at which a
+    seismogram drawn to its own scale (as the study's Figs. 55-66) visibly starts to shake; each receiver is timed
+    against its own amplitude, so a far, weak receiver is not timed late for being weak. Peak time: when |a| is
+    largest after the trigger (the arrival of the main shock). Distance: water receivers from the first-contact point (horizontal),
     ice receivers from the cliff edge.
     """
     a = record.attrs
@@ -82,13 +82,14 @@ def receiver_metrics(record, main_event_fraction, onset_threshold):
         mag = np.sqrt(ax ** 2 + ay ** 2 + az ** 2)
         components = np.concatenate([ax, ay, az])
         start, end, peak = window(t, mag, main_event_fraction)
-        trigger = a["t_impact"] if medium == "water" else 0.0
+        trigger = a["t_impact"] if medium == "water" else a["t_crack"]
         onset = peak_time = float("nan")
-        if math.isfinite(trigger):
-            after = np.nonzero((t >= trigger) & (mag >= onset_threshold))[0]
-            onset = float(t[after[0]]) if len(after) else float("nan")
-            later = np.nonzero(t >= trigger)[0]
-            peak_time = float(t[later[np.argmax(mag[later])]]) if len(later) else float("nan")
+        later = np.nonzero(t >= trigger)[0] if math.isfinite(trigger) else []
+        if len(later):
+            peak_after = float(np.max(mag[later]))
+            peak_time = float(t[later[np.argmax(mag[later])]])
+            above = later[mag[later] >= onset_fraction * peak_after]
+            onset = float(t[above[0]]) if len(above) and peak_after > 0 else float("nan")
         if medium == "water":
             distance = abs(rec["x0"] - a["impact_x"]) if math.isfinite(a.get("impact_x", float("nan"))) else float("nan")
         else:

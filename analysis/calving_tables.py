@@ -51,7 +51,7 @@ def scenario_name(h, v):
     return f"h={h:g} m, V={v:g} m3"
 
 
-def load(paths, main_event_fraction, onset_threshold):
+def load(paths, main_event_fraction, onset_fraction):
     records, summaries, rows = [], [], []
     for path in paths:
         rec = read_record(path)
@@ -59,7 +59,7 @@ def load(paths, main_event_fraction, onset_threshold):
         summary["scenario"] = os.path.splitext(os.path.basename(path))[0]
         records.append(rec)
         summaries.append(summary)
-        for m in calving.receiver_metrics(rec, main_event_fraction, onset_threshold):
+        for m in calving.receiver_metrics(rec, main_event_fraction, onset_fraction):
             m.update({k: summary[k] for k in ("scenario", "height_m", "overhang_m", "volume_m3", "status",
                                               "t_impact", "gravity")})
             rows.append(m)
@@ -179,10 +179,9 @@ def trend_counts(frame, value, over, groups):
 
 def claims(metrics, summaries, table14, figures_dir, scatter=None, ladder=None):
     """The Section 5.3 claims. `scatter`: an analysis.uncertainty.SeedScatter (None or empty: no seed scatter);
-    `ladder`: the error_vs_runtime.csv rows of the calving scene (None: no ladder run). A receiver's peak is
-    often one particle's collision with it, so every verdict that reads peaks carries the ladder's resolution
-    error of R1's peak (default rung against the finest) beside the seed scatter, and says 'undecided' where
-    the bands overlap."""
+    `ladder`: the error_vs_runtime.csv rows of the calving scene (None: no ladder run). Every verdict that reads peaks
+    carries the ladder's resolution error of R1's peak (default rung against the finest) beside the seed scatter,
+    and says 'undecided' where the bands overlap."""
     ok = metrics[metrics.status == "ok"]
     water = ok[ok.medium == "water"]
     ice = ok[ok.medium == "ice"]
@@ -328,7 +327,7 @@ def claims(metrics, summaries, table14, figures_dir, scatter=None, ladder=None):
     row("Ice receivers start to oscillate with a delay growing with distance from the fracture",
         ("Figs. 64-66 (h = 5 m): R1 from ~5-10 s, R2 from 20-30 s, R3 from ~40 s, R4 from 30-60 s "
          f"(R4 about {STUDY_ICE_ONSET_SPREAD_S:g} s after R1)"),
-        (f"onset after release non-decreasing R1..R4 with R4 - R1 beyond the bands in {fraction_text(ordered, total)} "
+        (f"onset after the first bond break non-decreasing R1..R4 with R4 - R1 beyond the bands in {fraction_text(ordered, total)} "
          "scenarios; mean onsets " + ", ".join(f"{x:.3f}" for x in mean_delays) + " s; R4 - R1 = "
          + claim_stats.band_text(spread, spread_band, "{:.2f}") + " study-s") if delays else "no ice onsets",
         unc.time_text("ice", "onset_after_trigger") + " (x 31.6 into study-s)",
@@ -336,10 +335,11 @@ def claims(metrics, summaries, table14, figures_dir, scatter=None, ladder=None):
         f"reproduced if >= {ORDER_SHARE:.2g} of the scenarios are ordered and the study's R4 - R1 "
         f"({STUDY_ICE_ONSET_SPREAD_S:g} s) is inside ours +- ({ICE_SPREAD_TOLERANCE:g} x the study's + the band); "
         "partly: one of the two",
-        (f"onset: first |a| >= the onset threshold after release, resolution one sampling interval "
-         f"({summaries.sample_interval_s.iloc[0] * 1e3:.1f} ms); ice receivers "
+        (f"onset: first sample after the first bond break with |a| >= calving.analysis.onset_fraction x the "
+         f"receiver's own peak after it (the start of shaking on a seismogram drawn to its own scale), resolution one "
+         f"sampling interval ({summaries.sample_interval_s.iloc[0] * 1e3:.1f} ms); ice receivers (mass centres) "
          + ", ".join(f"{d:.1f}" for d in ice.groupby("receiver").distance_m.mean().reindex(list(ICE)))
-         + f" m behind the cliff edge; our delays are elastic-wave travel times ({fig('onset_times')})")
+         + f" m behind the cliff edge ({fig('onset_times')})")
         if len(summaries) else "")
 
     # 6. ice amplitudes independent of distance and volume (Table 15 text); alternative: they fall off
@@ -365,8 +365,7 @@ def claims(metrics, summaries, table14, figures_dir, scatter=None, ladder=None):
     share_band = [unc.summary_band("largest_fragment_share", r.scenario, r.largest_fragment_share)
                   for r in okc.itertuples()]
     kept = [decide(k - KEPT_FRACTION, b) for k, b in zip(okc.main_body_kept_fraction, kept_band)]
-    pieces = [True if f >= 2 else decide(PIECE_SHARE - s, b)
-              for f, s, b in zip(okc.falling_fragments_ge3, okc.largest_fragment_share, share_band)]
+    pieces = [breaks_into_pieces(f, s, b) for f, s, b in zip(okc.falling_fragments_ge3, okc.largest_fragment_share, share_band)]
     detached = [bool(d) for d in okc.detached]
     for claim, outcomes, ours, what in (
         ("The overhang breaks off under its own weight", detached,
@@ -429,7 +428,15 @@ DEEP_RATIO = 0.5             # deep receivers 'at about R1's time': delay <= 0.5
 ICE_SPREAD_TOLERANCE = 0.5   # R4 - R1 onset within 50 % of the study's 25 s
 DELAY_TOLERANCE = 0.5        # break-off delay within 50 % of the study's
 KEPT_FRACTION = 0.95         # 'main body does not collapse': >= 95 % still bonded
-PIECE_SHARE = 0.8            # 'breaks into pieces': largest fragment < 80 % of the fallen particles
+PIECE_SHARE = 0.8            # 'breaks into pieces': largest fragment < 80 % of the fallen particles ...
+MIN_PIECES = 2               # ... or at least two fragments of >= 3 particles
+
+
+def breaks_into_pieces(fragments_ge3, largest_share, band=0.0):
+    """Design goal 3: True, False, or None (the largest fragment's share within `band` of PIECE_SHARE)."""
+    if fragments_ge3 >= MIN_PIECES:
+        return True
+    return decide(PIECE_SHARE - largest_share, band)
 STUDY_RANGE = "heights 3, 5, 10 m x volumes 180, 200, 220 m3 (overhangs 9-11 m; Tables 14, 15)"
 LADDER_PEAK, LADDER_IMPACT = "R1_peak_acceleration_m_s2", "impact_time_s"
 NO_LADDER = "no ladder run (snakemake ladder)"
@@ -678,7 +685,7 @@ def seismogram_figure(rec, summary, path):
             t, axx, ayy, azz = calving.receiver_series(rec, r["medium"], r["name"])
             ax.plot(t, axx * MM, lw=0.6, label="a_x")
             ax.plot(t, ayy * MM, lw=0.6, label="a_y")
-            ax.plot(t, azz * MM, lw=0.6, label="a_z (0: planar)")
+            ax.plot(t, azz * MM, lw=0.6, label="a_z")
             for tt, style in ((summary["t_crack"], ":"), (summary["t_impact"], "--")):
                 if math.isfinite(tt):
                     ax.axvline(tt, color="k", ls=style, lw=0.8)
@@ -772,7 +779,7 @@ def summary_figures(metrics, summaries, table14, figures):
         g = g.sort_values("distance_m")
         axes[1].plot(g.distance_m, g.onset_after_trigger, "o-", ms=3, lw=0.8, label=scen)
     axes[1].set_xlabel("distance behind the cliff edge (m)")
-    axes[1].set_ylabel("onset after release (s)")
+    axes[1].set_ylabel("onset after the first bond break (s)")
     axes[1].set_title("ice receivers")
     axes[1].legend(fontsize=6)
     fig.tight_layout()
@@ -816,13 +823,13 @@ def read_ladder(path):
 def main(argv=None):
     ap = table_parser(__doc__)
     ap.add_argument("--main-event-fraction", type=float, default=0.25)
-    ap.add_argument("--onset-threshold", type=float, default=0.981, help="m/s2")
+    ap.add_argument("--onset-fraction", type=float, default=0.1, help="onset: |a| >= this x the receiver's peak")
     ap.add_argument("--scatter", help="seed-scatter table (analysis/uncertainty.py); absent or missing: none")
     ap.add_argument("--ladder", help="error_vs_runtime.csv (analysis/error_vs_runtime.py); absent or missing: none")
     a = ap.parse_args(argv)
     table14 = pd.read_csv(os.path.join(a.reference, "table14_calving_water_receivers.csv"))
     table15 = pd.read_csv(os.path.join(a.reference, "table15_calving_glacier_receivers.csv"))
-    records, summaries, metrics = load(a.records, a.main_event_fraction, a.onset_threshold)
+    records, summaries, metrics = load(a.records, a.main_event_fraction, a.onset_fraction)
     rec_table = receivers_table(metrics, table14, table15)
     write_table(rec_table, os.path.join(a.tables, "calving_receivers.csv"), os.path.join(a.tables, "calving_receivers.md"))
     imp = impact_table(summaries)

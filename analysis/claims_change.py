@@ -7,7 +7,8 @@ YADE's own conventions (engine_model yade), and now (the config's engine_model, 
 
 Each `--stage` folder holds the claims tables of a finished study as they were committed then (grown_packer/: the
 last run on the grown packings; yade_model/: the last run with engine_model yade, before issue 20; esys_model/: the
-last run on the study's model with the R^2- and count-based tests, before issue 21); `--after` the current ones. Rows
+last run on the study's model with the R^2- and count-based tests, before issue 21; planar_calving/: the last with the
+planar calving scene, before issue 22); `--after` the current ones. Rows
 are matched by scene and claim text; a claim present on one side only is listed with an empty other side. `changed`
 compares the last stage with now (which way, see ORDER); `why` names, for a claim that moved, its cause: WHY[stage]
 for a change of the model between the last stage and now, else the claim's own test and the uncertainty that
@@ -40,7 +41,13 @@ MODEL_WHY = {
 }
 
 
-WHY = {"YADE model": MODEL_WHY}
+# What issue 22 changed in the calving scene (the other scenes' tables are the same runs)
+CALVING_3D_WHY = {
+    "calving": "3-D GenGeo blocks 2 m deep (Appendix B) instead of one planar layer (coarser than the study's), the ice "
+               "cohesion from the three design goals (tables/calving_cohesion.csv), receivers averaging the particles "
+               "within a stated radius, ice onsets a fraction of each receiver's peak after the first bond break",
+}
+WHY = {"YADE model": MODEL_WHY, "planar calving": CALVING_3D_WHY}
 CAUSE = ("test", "uncertainty")  # today's columns that name the cause of a change when the model did not change
 
 

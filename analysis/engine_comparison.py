@@ -2,7 +2,7 @@
 
     python -m analysis.engine_comparison --esys E1.h5 ... --yade Y1.h5 ... --cases JSON \
         --brazilian-esys B1.h5 ... --brazilian-yade ... --stretching-esys S1.h5 ... --stretching-yade ... \
-        --young-fit '[0.3, 0.8]' --reference reference \
+        --calving-esys C1.h5 ... --calving-yade ... --young-fit '[0.3, 0.8]' --reference reference \
         --csv results/tables/engine_comparison.csv --md results/tables/engine_comparison.md
 
 Compression: `--cases` is a JSON list [[packing, Rmax/Rmin, set_id], ...] in the order of the records. Both
@@ -12,6 +12,9 @@ broke; its potential-energy shares) and Table 7 (kinetic-energy shares). The stu
 Brazilian (records paired in order, one disc each): analysis/brazilian.py's Pmax, d_c/D, Epot(d_c), the two
 plates' load imbalance at d_c and the share of breaks on the loading diameter; the study prints d_c only
 (0.10-0.12 mm on D = 10 mm: d_c/D 0.011 +- 0.001), no per-disc Pmax.
+Calving (records paired in order, one scenario each; issue 22): t_crack, t_detach, t_impact (s after release), the
+main body's kept fraction, the largest fragment's share of the fallen ice and the peak |a| of the water and ice
+receivers R1 (mass-weighted group means); no study values (the study prints no such numbers per scenario).
 Stretching (records paired in order, one model and velocity each): analysis/stretching.py's macro E (slope between
 young_fit of the peak, the calibration pull; E/normalK against Table 10) and the strength (peak stress; Table 11
 at that velocity).
@@ -345,6 +348,51 @@ def stretching_rows(esys_paths, yade_paths, reference, young_fit, scatter=None):
     return rows
 
 
+CALVING_LAWS = (
+    "what differs: ESyS's BrittleBeam rule with the moments and bending moment "
+    "0.5 kb theta against the YADE run's engine_model, contacts FrictionPrms kn = pi E (R1+R2)/4 with staticMu 0.6 / "
+    "dynamicMu 0.4 (Model/RotFricInteraction.cpp), Lin/RotDamping 0.002 1/s all along (YADE: none after release), the "
+    "preload's damping (ESyS: velocities zeroed every sample; YADE: local damping 0.3); docs/engine_comparison.md")
+# (label, record attribute or (receiver column, None) for its peak |a|)
+CALVING_QUANTITIES = (("t_crack (s)", "t_crack"), ("t_detach (s)", "t_detach"), ("t_impact (s)", "t_impact"),
+                      ("main body kept fraction", "main_body_kept_fraction"),
+                      ("largest fragment share", "largest_fragment_share"),
+                      ("peak |a| water R1 (m/s2)", ("water_R1", None)), ("peak |a| ice R1 (m/s2)", ("ice_R1", None)))
+
+
+def calving_values(path):
+    """quantity -> value of one calving record (either engine); NaN for an unstable run or a missing series."""
+    r = read_record(path)
+    values = {}
+    for label, key in CALVING_QUANTITIES:
+        if r.attrs.get("status") != "ok":
+            values[label] = float("nan")
+        elif isinstance(key, tuple):
+            columns = [f"{key[0]}_a{q}" for q in "xyz"]
+            values[label] = (float(np.sqrt(sum(r.series[c].to_numpy() ** 2 for c in columns)).max())
+                             if all(c in r.series for c in columns) and len(r.series) else float("nan"))
+        else:
+            values[label] = float(r.attrs.get(key, float("nan")))
+    return r.attrs, values
+
+
+def calving_rows(esys_paths, yade_paths):
+    """Per scenario: event times, the design goals' fractions and the R1 receivers' peaks, ESyS beside YADE."""
+    if len(esys_paths) != len(yade_paths):
+        raise SystemExit(f"{len(esys_paths)} ESyS and {len(yade_paths)} YADE calving records")
+    rows = []
+    for e_path, y_path in zip(esys_paths, yade_paths):
+        (ea, ev), (ya, yv) = calving_values(e_path), calving_values(y_path)
+        scenario = ea.get("params", {}).get("scenario")
+        if scenario != ya.get("params", {}).get("scenario"):
+            raise SystemExit(f"{e_path} is scenario {scenario}, {y_path} is {ya.get('params', {}).get('scenario')}")
+        common = _common("calving", float("nan"), scenario, ea, ya)
+        for label, _ in CALVING_QUANTITIES:
+            rows.append(_row(common, label, float("nan"), ev[label], yv[label],
+                             numeric_verdict(float("nan"), ev[label], yv[label], CALVING_LAWS), remaining=CALVING_LAWS))
+    return rows
+
+
 LAW_MARKERS = ("; laws that differ: ", "; what differs: ", "; what still differs ")
 
 
@@ -393,12 +441,17 @@ def main():
     parser.add_argument("--brazilian-yade", nargs="*", default=[])
     parser.add_argument("--stretching-esys", nargs="*", default=[])
     parser.add_argument("--stretching-yade", nargs="*", default=[])
+    parser.add_argument("--calving-esys", nargs="*", default=[], help="ESyS calving records")
+    parser.add_argument("--calving-yade", nargs="*", default=[], help="YADE calving records (same order)")
     parser.add_argument("--scatter", default="{}", help="JSON {compression|brazilian|stretching: [[the other seeds' "
                         "ESyS records of case 1], ...]} (ESyS's seed scatter)")
     parser.add_argument("--young-fit", default="[0.3, 0.8]", help="JSON: stretching macro E fit range (fractions of the peak)")
     parser.add_argument("--reference", required=True)
     parser.add_argument("--csv", required=True)
     parser.add_argument("--md", required=True)
+    parser.add_argument("--keep-other-cases", metavar="CSV", help="a copy of a finished table: its rows of every case "
+                        "(packing and set_id) not made by this call are kept (one scene rerun alone; Snakemake deletes "
+                        "the rule's outputs before it runs, so this is a command of its own)")
     a = parser.parse_args()
     import pandas as pd
 
@@ -407,7 +460,13 @@ def main():
     rows += brazilian_rows(a.brazilian_esys, a.brazilian_yade, scatter.get("brazilian"))
     rows += stretching_rows(a.stretching_esys, a.stretching_yade, a.reference, tuple(json.loads(a.young_fit)),
                             scatter.get("stretching"))
+    rows += calving_rows(a.calving_esys, a.calving_yade)
     table = pd.DataFrame(rows, columns=COLUMNS)
+    if a.keep_other_cases:
+        kept = pd.read_csv(a.keep_other_cases)
+        made = set(zip(table.packing, table.set_id.astype(str)))
+        kept = kept[[(p, str(s)) not in made for p, s in zip(kept.packing, kept.set_id)]]
+        table = pd.concat([kept, table], ignore_index=True)[COLUMNS]
     write_table(table, a.csv, a.md, markdown=markdown(table))
     with_ratio = table[["packing", "set_id", "quantity", "study", "esys", "yade", "verdict"]]
     print(with_ratio.to_string(max_colwidth=70))

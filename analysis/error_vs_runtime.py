@@ -12,6 +12,13 @@ and, where one exists, to an analytic value. Wall time and memory come from Snak
 Writes error_vs_runtime.csv (one row per scene, output and rung), error_vs_runtime_cheapest.csv (per
 scene and output the cheapest rung within the tolerance of the reference, and whether the default
 config's rung is) and one log-log figure per scene.
+
+    python -m analysis.error_vs_runtime --records results/runs/ladder/calving/*.h5 --ladder '{"calving": ...}' \
+        --benchmarks results/benchmarks/ladder --tables results/tables --figures results/figures \
+        --keep-other-scenes KEPT_DIR
+
+reruns one scene's ladder alone: the rows of every other scene come from the two tables in KEPT_DIR (a copy of the
+committed ones; Snakemake deletes a rule's outputs before it runs, so this is a command of its own, not the rule's).
 """
 import json
 import os
@@ -49,9 +56,19 @@ def stretching_outputs(path, record, young_fit=(0.3, 0.8)):
 
 
 def calving_outputs(path, record):
-    t, ax, ay, az = receiver_series(record, "water", "R1")
-    a = record.attrs
-    return {"R1_peak_acceleration_m_s2": float(np.sqrt(ax ** 2 + ay ** 2 + az ** 2).max()),
+    """Peak |a| of water R1 and ice R1 (neighbourhood receivers and, where recorded, the particle nearest to each
+    point: the one-particle receiver of before), impact and fall times."""
+    a, s = record.attrs, record.series
+    peaks = {}
+    for medium in ("water", "ice"):
+        key = f"{medium}_R1"
+        label = "R1" if medium == "water" else "ice_R1"
+        t, ax, ay, az = receiver_series(record, medium, "R1")
+        peaks[f"{label}_peak_acceleration_m_s2"] = float(np.sqrt(ax ** 2 + ay ** 2 + az ** 2).max())
+        if key + "_single_ax" in s:
+            single = np.sqrt(sum(s[f"{key}_single_a{q}"].to_numpy() ** 2 for q in "xyz"))
+            peaks[f"{label}_single_peak_acceleration_m_s2"] = float(single.max())
+    return {**peaks,
             "impact_time_s": float(a["t_impact"]),
             "fall_time_s": float(a["t_impact"] - a["t_crack"])}  # first bond break to first contact
 
@@ -228,9 +245,15 @@ def main(argv=None):
     parser = table_parser(__doc__, reference=False)
     parser.add_argument("--ladder", required=True, help="JSON: scene -> {reference, base, tolerance[, young_fit]}")
     parser.add_argument("--benchmarks", required=True, help="folder of the rungs' Snakemake benchmark files")
+    parser.add_argument("--keep-other-scenes", metavar="DIR", help="take the rows of the scenes not in --ladder from "
+                        "DIR/error_vs_runtime.csv and DIR/error_vs_runtime_cheapest.csv")
     args = parser.parse_args(argv)
     ladder = json.loads(args.ladder)
     frame, cheapest = add_errors(rung_rows(args.records, ladder, args.benchmarks), ladder)
+    if args.keep_other_scenes:
+        kept = [pd.read_csv(os.path.join(args.keep_other_scenes, f"error_vs_runtime{tail}.csv")) for tail in ("", "_cheapest")]
+        frame, cheapest = (pd.concat([k[~k.scene.isin(list(ladder))], new], ignore_index=True)
+                           for k, new in zip(kept, (frame, cheapest)))
     frame = frame.sort_values(["scene", "output", "wall_s"])[COLUMNS]
     write_table(frame, os.path.join(args.tables, "error_vs_runtime.csv"),
                 os.path.join(args.tables, "error_vs_runtime.md"))

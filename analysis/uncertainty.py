@@ -130,7 +130,7 @@ def quantities(scene, path, params=None):
         record = read_record(path)
         p = params or {}
         out = _numeric(scenario_summary(record))
-        for m in receiver_metrics(record, p.get("main_event_fraction", 0.25), p.get("onset_threshold", 0.981)):
+        for m in receiver_metrics(record, p.get("main_event_fraction", 0.25), p.get("onset_fraction", 0.1)):
             out.update(_numeric({k: v for k, v in m.items() if k not in ("medium", "receiver")},
                                 f"{m['medium']}_{m['receiver']}_"))
         return out

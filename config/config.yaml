@@ -67,21 +67,34 @@ packings:
   brazilian_g333: {packer: gengeo, shape: cylinder, dims: [0.005, 0.005], radius_range: [1.5e-4, 5.0e-4], seed: 1}   # 3,513, 10,502 bonds, 11 s
   brazilian_g500: {packer: gengeo, shape: cylinder, dims: [0.005, 0.005], radius_range: [1.0e-4, 5.0e-4], seed: 1}   # 7,128, 23,609 bonds, 35 s
   brazilian_g741: {packer: gengeo, shape: cylinder, dims: [0.005, 0.005], radius_range: [6.75e-5, 5.0e-4], seed: 1}  # 12,601, 43,303 bonds, 93 s
-  # Glacier calving (Appendix B): planar slabs, one layer of discs (GenGeo's 2-D packer) in the mid-plane
-  # of the 2 m deep model; Appendix B fills 3-D blocks 2 m deep instead. The study's radii are 0.2-0.8 m
-  # (ice) and 0.067-0.267 m (water); here 0.25-0.5 m and 0.2-0.4 m. The ice slab is 35 m (main body) +
-  # 11 m (the longest overhang) long; shorter overhangs are cut from it.
+  # Glacier calving (Appendix B): GenGeo 3-D blocks 2 m deep (InsertGenerator3D, as Appendix B), both coarser than
+  # the study's for the budget (docs/calving.md "Scale"): ice 0.3-0.6 m (study 0.2-0.8 m), water 0.4-0.8 m (study
+  # 0.067-0.267 m, about 3e5 spheres). The ice block is 35 m (main body) + 11 m (the longest overhang) long; shorter
+  # overhangs are cut from it. calving_*_planar: the former planar scene (GenGeo 2-D, one layer of discs),
+  # config/examples/calving_planar.yaml.
   calving_ice:
     packer: gengeo
-    shape: slab
-    dims: [46.0, 10.0, 2.0]       # lx, ly (height), lz (depth; the spheres sit at z = lz/2)
-    radius_range: [0.25, 0.5]     # GenGeo 2-D: 930 particles, 1,221 bonds, 0.7 s (grown: ~820)
+    shape: box
+    dims: [46.0, 10.0, 2.0]       # lx, ly (height), lz (depth)
+    radius_range: [0.3, 0.6]      # GenGeo 3-D: 2,178 particles, 3,080 bonds (1.41 per particle), solid fraction 0.44, 4 s
     seed: 1
   calving_water:
     packer: gengeo
-    shape: slab
+    shape: box
     dims: [35.0, 20.0, 2.0]       # the tank, 35 m x 20 m x 2 m; settled under gravity by rule calving_settle
-    radius_range: [0.2, 0.4]      # GenGeo 2-D: 2,335 particles, 1.1 s (grown: ~1,960); its bonds are not used
+    radius_range: [0.4, 0.8]      # GenGeo 3-D: 1,270 particles, 2 s (0.3-0.6: 3,284; 0.2-0.4: 11,142); its bonds are not used
+    seed: 2
+  calving_ice_planar:
+    packer: gengeo
+    shape: slab
+    dims: [46.0, 10.0, 2.0]       # one layer of discs at z = lz/2
+    radius_range: [0.25, 0.5]     # GenGeo 2-D: 930 particles, 1,221 bonds, 0.7 s
+    seed: 1
+  calving_water_planar:
+    packer: gengeo
+    shape: slab
+    dims: [35.0, 20.0, 2.0]
+    radius_range: [0.2, 0.4]      # GenGeo 2-D: 2,335 particles, 1.1 s
     seed: 2
   # Uniaxial stretching (Section 4.4): the study's plate at the study's size, 10 mm x 10 mm x 1 mm,
   # radii 0.1-0.3 mm, 3,576 particles in the study. GenGeo's count grows with insert_fails: 1,000: 2,924
@@ -214,7 +227,8 @@ calving:
     density: 940.0
     young_Pa: 1.0e+9              # the study's 1e6 x 1000: same E/(rho g L) as the study under g/1000
     poisson: 0.25
-    cohesion_Pa: 1.0e+6           # the study's 1e3 x 1000 (Table 13; docs/calving.md). On GenGeo slabs 6e5 (tuned for the grown slab) kept 0.2 % of the main body, 1e6 57 %, 1.5e6 91 % (h5_L10)
+    cohesion_Pa: 4.0e+6           # from the design goals (snakemake calving_cohesion, results/tables/calving_cohesion.csv):
+                                  # the study's similar 1e6 brings the 3-D main body down (4 % kept), 2e6 keeps 80 % at h10_L11
     tan_angle: 1.0
     friction: 0.4                 # contacts after breakage (the study's dynamicMu)
   water:
@@ -229,7 +243,8 @@ calving:
   bond_detection_factor: 1.05     # grown packings only (GenGeo: its own list)
   settle:                         # water settling under gravity before the ice is placed (cached rule)
     damping: 0.3                  # local damping, settling only
-    kinetic_tolerance: 1.0e-7     # at rest: kinetic energy below this x m g H
+    kinetic_tolerance: 1.0e-5     # at rest: kinetic energy below this x m g H (the 3-D tank creeps at 2e-6 after 6 s, a
+                                  # speed of about 1 cm/s; the impact brings in 1e-1 x m g H)
     min_time_s: 0.5
     max_time_s: 10.0
     check_interval_s: 0.05
@@ -237,9 +252,10 @@ calving:
     damping: 0.3                  # local damping, preload only
     kinetic_tolerance: 1.0e-7     # at rest: kinetic energy below this x m_ice g h_ice
     min_time_s: 0.05
-    max_time_s: 1.0
+    max_time_s: 0.5               # 3-D blocks: Ek/(m g h_ice) 6e-6 after 1 s, the main body's stresses settled well before
   sample_rate_hz: 200.0           # receivers: mean acceleration over each 5 ms interval
   receivers:
+    radius_m: 1.5                 # a receiver: the mass-weighted mean over the particles within 1.5 m of its point (at release)
     water:                        # x (m) and depth below the settled surface (m), Fig. 54 as described in the text
       - {name: R1, x: -10.0, depth: 0.5}    # surface, below the falling block
       - {name: R2, x: -22.5, depth: 0.5}    # surface, mid-tank
@@ -252,16 +268,29 @@ calving:
       - {name: R2, x: 3.0, height: 5.0}
       - {name: R3, x: 11.0, height: 5.0}
       - {name: R4, x: 21.0, height: 5.0}
-  detach_fraction: 0.95           # broken off: this share of the overhang's particles no longer bonded to the main body
-  after_impact_s: 3.0             # run this long after the block first touches the water
+  detach_fraction: 0.95           # broken off: this share of the overhang's particles (beyond main_body_margin_m) no
+                                  # longer bonded to the main body
+  after_impact_s: 3.0             # run this long after the block first touches the water (R3's peak comes 1.8-3.0 s after it)
   detach_timeout_s: 3.0           # give up if the overhang has not broken off by then
   max_time_s: 12.0
   max_steps: 1000000
   speed_cap_factor: 10.0          # watchdog: particle speed above this x free-fall speed from the ice top
-  main_body_margin_m: 2.0         # main-body check uses particles at least this far behind the cliff edge
+  main_body_margin_m: 2.0         # the fracture zone's half-width: the design goals read the main body this far behind
+                                  # the cliff edge and the overhang this far beyond it (the crack is a particle or two rough)
   analysis:
     main_event_fraction: 0.25     # main event: first to last sample with |a| >= this x the receiver's peak
-    onset_threshold_g: 0.1        # onset: first sample after the trigger with |a| >= this x g (every receiver)
+    onset_fraction: 0.1           # onset: first sample after the trigger (water: first contact; ice: first bond broken)
+                                  # with |a| >= this x the receiver's own peak after the trigger
+
+calving_cohesion:
+  # The ice cohesion from the study's three design goals (Section 5.2; issue 22 item 2; rules/calving_cohesion.smk,
+  # `snakemake calving_cohesion`, not in the default target; docs/calving_cohesion.md): each scenario at each cohesion,
+  # everything else the calving section's, stopped after_impact_s after the impact (enough to see the break-up).
+  # calving.ice.cohesion_Pa takes the admissible value with most room on both sides (the centre of the admissible
+  # interval; results/tables/calving_cohesion.csv; tests/test_calving_cohesion.py checks they agree).
+  scenarios: [h5_L10, h10_L11]    # scenarios of the calving section: the middle one; the longest overhang, highest fall
+  cohesions_Pa: [1.0e+6, 2.0e+6, 4.0e+6, 8.0e+6]
+  after_impact_s: 0.5
 
 uncertainty:
   # The seed scatter every verdict carries (rules/uncertainty.smk, `snakemake uncertainty`; in the default target, as
@@ -318,6 +347,7 @@ engine_comparison:
   stretching:
     models: [A, D, G]
     velocities: [1.0e-3, 5.0e-3]    # m/s: the calibration pull (macro E, Table 10) and Table 11's first velocity
+  calving: [h5_L10]                 # calving scenarios (issue 22): the YADE record of rule calving_run, its ice .geo and settled water
   scatter:                          # ESyS on packings of these GenGeo seeds too (the config's own are seed 1): the scatter
     seeds: [2, 3]                   # between realizations, beside the YADE/ESyS difference; on these packings' cases
     packings: [uniaxial_cylinder, brazilian_g200, brazilian_g500, stretching_plate]   # (ratio 10: 15 min more, left out)

@@ -41,11 +41,11 @@ packings:
     dims: [0.05, 0.2]             # radius, height (m)
     radius_range: [3.0e-4, 3.0e-3]
     seed: 1
-  # Calving (Section 5.2, Table 13): the study's radii, ice 0.2-0.8 m and water 0.067-0.267 m, in the
-  # same planar slabs as config.yaml (GenGeo 2-D: 820 ice and 10,207 water discs, made here for
-  # analysis/cost/estimate_check.yaml; the study's 3D blocks would hold far more water particles). docs/calving.md.
-  calving_ice: {shape: slab, dims: [46.0, 10.0, 2.0], radius_range: [0.2, 0.8], seed: 1}
-  calving_water: {shape: slab, dims: [35.0, 20.0, 2.0], radius_range: [0.067, 0.267], seed: 2}
+  # Calving (Section 5.2, Table 13, Appendix B): the study's 3-D blocks 2 m deep at the study's radii, ice
+  # 0.2-0.8 m (GenGeo 3-D: 4,020 spheres, as config.yaml) and water 0.067-0.267 m (about 3e5 spheres by GenGeo's
+  # count at 0.2-0.4 m, 11,142, x (0.2/0.067)^3; the GenGeo model of analysis/cost). docs/calving.md.
+  calving_ice: {shape: box, dims: [46.0, 10.0, 2.0], radius_range: [0.2, 0.8], seed: 1}
+  calving_water: {shape: box, dims: [35.0, 20.0, 2.0], radius_range: [0.067, 0.267], seed: 2}
   # Brazilian (Section 4.3): the same 10 mm x 5 mm disc as config.yaml, at the study's own radii: Rmax
   # 0.2 mm, Rmin 0.1, 0.08, 0.06, 0.04, 0.027 mm (Rmax/Rmin 2 to 7.4): GenGeo gives 21,469 (made here) and
   # about 32,000, 55,000, 116,000 and 241,000 particles (GenGeo model; the study: 5e4 to 2e6).
@@ -69,6 +69,6 @@ uniaxial_compression:
 calving:
   # The study's 2e6 steps of 1e-4 s are 200 s under its gravity of 9.81 mm/s2, i.e. 200 / 31.6 = 6.3 s
   # under 9.81 m/s2 (docs/calving.md): runs go on 4.5 s after the impact (about 1.8 s after release).
-  # Bond strength: at 0.2-0.8 m the root of the overhang has fewer bonds across it; check the three
-  # design goals in calving_claims.csv before trusting the receivers (cohesion_Pa may need recalibration).
+  # Bond strength: the ice is config.yaml's; only the water is finer. Check the three design goals in
+  # calving_claims.csv before trusting the receivers (`snakemake calving_cohesion` searches the cohesion).
   after_impact_s: 4.5

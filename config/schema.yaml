@@ -272,8 +272,8 @@ properties:
                detach_fraction, after_impact_s, detach_timeout_s, max_time_s, max_steps, speed_cap_factor,
                main_body_margin_m, analysis]
     properties:
-      ice_packing: {type: string, description: key of packings (shape slab)}
-      water_packing: {type: string, description: key of packings (shape slab)}
+      ice_packing: {type: string, description: key of packings (shape box, 3-D; or slab, planar)}
+      water_packing: {type: string, description: key of packings (the ice's shape)}
       heights_m:
         type: array
         items: {type: number, exclusiveMinimum: 0, maximum: 100}
@@ -342,8 +342,9 @@ properties:
       receivers:
         type: object
         additionalProperties: false
-        required: [water, ice]
+        required: [radius_m, water, ice]
         properties:
+          radius_m: {type: number, exclusiveMinimum: 0, maximum: 100, description: a receiver averages the particles within this radius of its point (m)}
           water:
             type: array
             minItems: 1
@@ -376,10 +377,20 @@ properties:
       analysis:
         type: object
         additionalProperties: false
-        required: [main_event_fraction, onset_threshold_g]
+        required: [main_event_fraction, onset_fraction]
         properties:
           main_event_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
-          onset_threshold_g: {type: number, exclusiveMinimum: 0, maximum: 1000, description: "|a| / g that marks an onset"}
+          onset_fraction: {type: number, exclusiveMinimum: 0, maximum: 1, description: "onset: |a| >= this x the receiver's peak after its trigger"}
+  calving_cohesion:
+    # The cohesion search of the design goals (rules/calving_cohesion.smk; `snakemake calving_cohesion`,
+    # docs/calving_cohesion.md). Scenarios are checked against the calving section when its target is requested.
+    type: object
+    additionalProperties: false
+    required: [scenarios, cohesions_Pa, after_impact_s]
+    properties:
+      scenarios: {type: array, minItems: 1, uniqueItems: true, items: {type: string, pattern: "^h[0-9.]+_L[0-9.]+$"}, description: "scenarios h<height>_L<overhang> of the calving section"}
+      cohesions_Pa: {type: array, minItems: 1, uniqueItems: true, items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+10}, description: "ice cohesions searched (Pa), each > 0"}
+      after_impact_s: {type: number, exclusiveMinimum: 0, maximum: 1000, description: "a run stops this long after the impact (s)"}
   ladder:
     type: object
     required: [scenes, tolerance]
@@ -413,6 +424,7 @@ properties:
         properties:
           models: {type: array, items: {type: string}, uniqueItems: true, description: Table 10 model names}
           velocities: {type: array, items: {type: number, exclusiveMinimum: 0}, uniqueItems: true, description: m/s each clamp}
+      calving: {type: array, uniqueItems: true, items: {type: string, pattern: "^h[0-9.]+_L[0-9.]+$"}, description: "calving scenarios h<height>_L<overhang> of the calving section (ESyS beside rule calving_run)"}
       scatter:
         type: object
         additionalProperties: false

@@ -15,8 +15,9 @@ packings:
   brazilian_g333: {packer: gengeo, shape: cylinder, dims: [0.0025, 0.0025], radius_range: [1.5e-4, 5.0e-4], seed: 1}
   # Calving: the default scene scaled by 1/5 (ice 9.2 m x 2 m, tank 7 m x 4 m), radii 0.1-0.2 m:
   # GenGeo 2-D: 242 ice and 373 water particles, under 0.2 s each.
-  calving_ice: {packer: gengeo, shape: slab, dims: [9.2, 2.0, 2.0], radius_range: [0.1, 0.2], seed: 1}
-  calving_water: {packer: gengeo, shape: slab, dims: [7.0, 4.0, 2.0], radius_range: [0.1, 0.2], seed: 2}
+  # the calving blocks scaled by 1/5 (depth 0.4 m), 3-D as the default
+  calving_ice: {packer: gengeo, shape: box, dims: [9.2, 2.0, 0.4], radius_range: [0.1, 0.2], seed: 1}
+  calving_water: {packer: gengeo, shape: box, dims: [7.0, 4.0, 0.4], radius_range: [0.12, 0.24], seed: 2}
   # Stretching: a 4 mm x 4 mm x 1 mm plate of 0.15-0.3 mm spheres: GenGeo 248 particles, 514 bonds, 0.7 s
   # (insert_fails back to Appendix B's 1,000: config.yaml's plate setting is for the study's plate).
   stretching_plate: {packer: gengeo, shape: box, dims: [0.004, 0.004, 0.001], radius_range: [1.5e-4, 3.0e-4], seed: 1,
@@ -33,15 +34,16 @@ calving:                          # only what differs from config.yaml: the scen
   heights_m: [1]
   overhangs_m: [2]
   geometry: {ledge_edge_x: -1.0, right_wall_x: 6.0, left_wall_x: -8.0, tank_bottom_y: -4.0}
-  # E scales with the length (same E/(rho g L)); C = 1.4e5 rather than 6e5/5: at this resolution (7-10
-  # particles across the ice) 1.6e5 holds the overhang and 1.2e5 brings the main body down; 1.4e5 breaks
-  # the overhang off (and takes some of the main body): enough for the smoke test.
-  ice: {young_Pa: 2.0e+8, cohesion_Pa: 1.4e+5}
+  # E scales with the length (same E/(rho g L)). C from the smoke's own cohesion search (snakemake calving_cohesion
+  # --configfile config/smoke.yaml, 3-D blocks, 22 Dec 2026): 1.4e5 Pa brings 5 % of the main body down, 2e5 and 3e5
+  # meet all three design goals (main body kept 0.992 and 1.000): 3e5, the margin's side.
+  ice: {young_Pa: 2.0e+8, cohesion_Pa: 3.0e+5}
   water: {young_Pa: 2.0e+8}
   wall_young_Pa: 2.0e+8
   settle: {max_time_s: 4.0}
   preload: {max_time_s: 0.5}
   receivers:
+    radius_m: 0.4                 # the default's 1.5 m scaled by 1/5 would hold one surface particle here
     water:
       - {name: R1, x: -2.0, depth: 0.1}
       - {name: R2, x: -4.5, depth: 0.1}
@@ -59,6 +61,11 @@ calving:                          # only what differs from config.yaml: the scen
   max_time_s: 3.0
   main_body_margin_m: 0.4
 
+calving_cohesion:                 # the cohesion search on the smoke scenario: two cohesions (its mechanics, not a choice)
+  scenarios: [h1_L2]
+  cohesions_Pa: [1.4e+5, 3.0e+5]
+  after_impact_s: 0.3
+
 stretching:                       # only what differs from config.yaml: the weakest and the stiffest model
   run_models: [A, G]
   velocities: [5.0e-2]
@@ -71,6 +78,7 @@ engine_comparison:                # ESyS beside YADE on the smoke packings (test
   compression: [[uniaxial_cylinder, d2260_t07]]
   brazilian: [brazilian_g333]
   stretching: {models: [G], velocities: [1.0e-3, 5.0e-2]}
+  calving: []                       # the ESyS calving smoke run is tests/test_esys_calving.py (a tiny scene of its own)
   scatter: {seeds: [2], packings: [brazilian_g333]}   # one other seed of the disc: the scatter columns are filled
   esys: {workers: 1, viscosity: 0.002, static_mu: 0.6, timeout_minutes: 5,
          stretching: {bond_scaling: true, mass: density, clamp_k_factor: 1.0}}

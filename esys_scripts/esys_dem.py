@@ -190,14 +190,15 @@ class FieldSums:
         return out, lengths
 
 
-def beam_network_time_step(positions, radii, masses, bonds, E, nu):
+def beam_network_time_step(positions, radii, masses, bonds, E, nu, wall_k=None):
     """Gershgorin bound 2/omega_max of the bonded network with ESyS's BrittleBeam stiffnesses (model units).
 
     The bound YADE's dem.time_step.network_time_step computes for its beams, here for ESyS's own per-bond
     constants (Model/RotBondedInteraction.cpp, meanR_scaling): Rb = d0/2, kr = pi E Rb^2/d0,
     ks = pi G Rb^2/d0, kb = pi E (Rb^4/4)/d0, kt = pi G (Rb^4/2)/d0, with d0 the centre distance at bonding;
     rows: translations sum kr (1/m_i + 1/sqrt(m_i m_j)); rotations (max(kb, kt) + ks r_i^2) with inertia
-    0.4 m r^2 (ESyS's sphere)."""
+    0.4 m r^2 (ESyS's sphere); `wall_k` (per particle, or None) adds a wall contact's k/m_i to every
+    translation row (the YADE esys model's apply_network_bound does the same)."""
     if len(bonds) == 0:
         return float("inf")
     i, j = bonds[:, 0], bonds[:, 1]
@@ -214,6 +215,8 @@ def beam_network_time_step(positions, radii, masses, bonds, E, nu):
         np.add.at(rows, me, kr * (1.0 / masses[me] + 1.0 / np.sqrt(masses[me] * masses[other])))
         np.add.at(rows_rot, me, (k_moment + ks * radii[me] ** 2)
                   * (1.0 / inertia[me] + 1.0 / np.sqrt(inertia[me] * inertia[other])))
+    if wall_k is not None:
+        rows += wall_k / masses
     lam = max(rows.max(), rows_rot.max())
     return 2.0 / math.sqrt(lam)
 
@@ -276,12 +279,15 @@ def run_attributes(scene, status, reason, steps, wall_start, loop_seconds, parti
     }
 
 
-def scene_arguments(description):
-    """--packing, --params (a JSON file or string, the YADE rule's SI params) and --out of every ESyS scene."""
+def scene_arguments(description, extra=()):
+    """--packing, --params (a JSON file or string, the YADE rule's SI params) and --out of every ESyS scene, and
+    the scene's own input files `extra` (e.g. the calving scene's --water)."""
     import argparse
     import json
     parser = argparse.ArgumentParser(description=description)
     parser.add_argument("--packing", required=True, help="GenGeo packing .h5 (its .geo beside it)")
+    for name in extra:
+        parser.add_argument(f"--{name}", required=True)
     parser.add_argument("--params", required=True, help="JSON file or string (the YADE rule's, SI)")
     parser.add_argument("--out", required=True)
     args = parser.parse_args()

@@ -7,7 +7,7 @@ config (Snakemake's `config`, or `plan.config.load(...)`).
     scenes       the four scenes, once (SCENES), and what `snakemake study` builds
     uniaxial_compression, brazilian, stretching, calving   one module per scene, one interface (plan/scenes.py)
     packings     packing specs, file names, the packers' arguments
-    ladder, stability, radius_ratio, engine_comparison, calibration, audit   the cross-cutting studies
+    ladder, stability, radius_ratio, engine_comparison, calibration, audit, calving_cohesion   the cross-cutting studies
     checks       every check of the config (the schema, then the cross-key rules), each error naming the key
     config       loading a config as Snakemake merges it, paths under results_dir, resources
 """

@@ -11,8 +11,10 @@ from plan.scenes import SCENES
 
 # Earlier studies whose claims tables are kept as they were committed (results/tables/<folder>/), oldest first: the
 # last run on our grown packings, the last on GenGeo's with YADE's own conventions (engine_model yade, issue 20), and
-# the last on the study's model with the R^2- and count-based tests and no uncertainty (before issue 21).
-CLAIMS_STAGES = (("grown packer", "grown_packer"), ("YADE model", "yade_model"), ("ESyS model", "esys_model"))
+# the last on the study's model with the R^2- and count-based tests and no uncertainty (before issue 21), the last
+# with the planar calving scene and one-particle receivers (before issue 22).
+CLAIMS_STAGES = (("grown packer", "grown_packer"), ("YADE model", "yade_model"), ("ESyS model", "esys_model"),
+                 ("planar calving", "planar_calving"))
 MODEL_LABELS = {"esys": "now", "yade": "YADE model now"}
 
 

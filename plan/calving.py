@@ -104,7 +104,7 @@ def analysis_params(config):
     """The receivers' event and onset definitions (analysis/calving_tables.py)."""
     section = config[NAME]
     return {"main_event_fraction": section["analysis"]["main_event_fraction"],
-            "onset_threshold": section["analysis"]["onset_threshold_g"] * section["gravity"]}
+            "onset_fraction": section["analysis"]["onset_fraction"]}
 
 
 def outputs(config):

@@ -48,6 +48,8 @@ def _message(error):
         return f"config key '{key}': {error.instance!r} is outside the allowed range {_allowed(error.schema)}"
     if error.validator in ("minItems", "maxItems"):
         return f"config key '{key}': {error.instance!r} has the wrong length ({error.message})"
+    if error.validator == "uniqueItems":
+        return f"config key '{key}': {error.instance!r} repeats a value; allowed: each value once"
     return f"config key '{key}': {error.message}"
 
 
@@ -340,20 +342,29 @@ def ladder_problems(config):
 
 
 def calving_problems(config):
-    """The calving scene's slabs: both packings are slabs and the ice is long enough for the longest overhang."""
+    """The calving scene's blocks: both 3-D (box) or both planar (slab), equally deep, the ice long enough for the
+    longest overhang."""
     section = config[calving.NAME]
     packings = config.get("packings") or {}
     names = {"ice_packing": section["ice_packing"], "water_packing": section["water_packing"]}
     for key, name in names.items():
         if name not in packings:
             return [f"config key 'calving.{key}': {name!r} is not one of the packings {sorted(packings)}"]
-    if any(packings[name]["shape"] != "slab" for name in names.values()):
-        return ["config keys 'calving.ice_packing' and 'calving.water_packing' must name slab packings"]
-    ice = packings[names["ice_packing"]]
+    shapes = {key: packings[name]["shape"] for key, name in names.items()}
+    if set(shapes.values()) not in ({"box"}, {"slab"}):
+        return ["config keys 'calving.ice_packing' and 'calving.water_packing' must name packings of one shape, both "
+                f"box (3-D blocks) or both slab (planar), got {shapes['ice_packing']} and {shapes['water_packing']}"]
+    ice, water = packings[names["ice_packing"]], packings[names["water_packing"]]
+    if ice["dims"][2] != water["dims"][2]:
+        return [f"config keys 'packings.{names['ice_packing']}.dims' and 'packings.{names['water_packing']}.dims': "
+                f"the ice and the water must be equally deep (lz), got {ice['dims'][2]} and {water['dims'][2]} m"]
     geometry = section["geometry"]
     need = geometry["right_wall_x"] - geometry["ledge_edge_x"] + max(section["overhangs_m"])
+    if min(section["overhangs_m"]) <= section["main_body_margin_m"]:
+        return [f"config key 'calving.overhangs_m': every overhang must be longer than calving.main_body_margin_m "
+                f"({section['main_body_margin_m']} m, the fracture zone's half-width), got {min(section['overhangs_m'])} m"]
     if ice["dims"][0] < need:
-        return [f"config key 'packings.{names['ice_packing']}.dims': the ice slab is {ice['dims'][0]} m long; "
+        return [f"config key 'packings.{names['ice_packing']}.dims': the ice block is {ice['dims'][0]} m long; "
                 f"main body + longest overhang need {need} m"]
     return []
 
@@ -395,6 +406,21 @@ def engine_problems(config):
         if "stretching" in scenes and config["stretching"]["calibration_velocity"] not in stretch.get("velocities", []):
             problems.append("config key 'engine_comparison.stretching.velocities' must hold stretching.calibration_velocity "
                             "(the pull that gives macro E)")
+    if engine.get("calving"):
+        scenarios = calving.runs(config, every=True) if "calving" in config else []
+        for k, scenario in enumerate(engine["calving"]):
+            if scenario not in scenarios:
+                problems.append(f"config key 'engine_comparison.calving[{k}]': {scenario!r} is not a scenario of the "
+                                f"calving section (calving.heights_m x calving.overhangs_m: {scenarios})")
+        if "calving" not in scenes:
+            problems.append("config key 'engine_comparison.calving' needs the calving scene in `scenes` (the YADE "
+                            "records come from rule calving_run)")
+        else:
+            ice = resolved(config, packings[config["calving"]["ice_packing"]])
+            if ice["packer"] != "gengeo" or ice["shape"] != "box":
+                problems.append("config key 'engine_comparison.calving': the calving ice packing "
+                                f"{config['calving']['ice_packing']!r} must be a GenGeo box (ESyS reads its .geo; its "
+                                "scene is 3-D)")
     compared = ({p for p, _ in engine.get("compression", [])} | set(engine.get("brazilian", []))
                 | ({config["stretching"]["packing"]} if stretch.get("models") and "stretching" in config else set()))
     for k, name in enumerate((engine.get("scatter") or {}).get("packings", [])):
@@ -432,12 +458,21 @@ def sample_size_problems(config):
     return problems
 
 
+def calving_cohesion_problems(config):
+    """Cross-key rules of the cohesion search (plan/calving_cohesion.py): scenarios of the calving section, cohesions
+    with distinct file labels (their ranges and uniqueness: config/schema.yaml)."""
+    from plan import calving_cohesion
+
+    return calving_cohesion.problems(config)
+
+
 # The optional studies' rules, checked when one of their jobs (or target) is requested: target -> (its name, the check).
 DEFERRED = {"ladder": ("the ladder (`snakemake ladder`)", ladder_problems),
             "radius_ratio": ("`snakemake radius_ratio`", radius_ratio_problems),
             "engine_comparison": ("`snakemake engine_comparison`", engine_problems),
             "calibrate": ("`snakemake calibrate`", calibrate_problems),
-            "sample_size": ("`snakemake sample_size`", sample_size_problems)}
+            "sample_size": ("`snakemake sample_size`", sample_size_problems),
+            "calving_cohesion": ("`snakemake calving_cohesion`", calving_cohesion_problems)}
 
 
 def require(study, config):

@@ -1,11 +1,12 @@
 """The study's own engine beside YADE (rules/engine_comparison.smk, `snakemake engine_comparison`): ESyS-Particle
-2.3.5 runs of the compression, Brazilian and stretching scenes on the same GenGeo .geo and parameters as the YADE
-runs of the same case, and on packings of other GenGeo seeds (`scatter.seeds`: ESyS's scatter between
-realizations, beside the YADE/ESyS difference).
+2.3.5 runs of the compression, Brazilian, stretching and calving scenes on the same GenGeo .geo and parameters as the
+YADE runs of the same case, and on packings of other GenGeo seeds (`scatter.seeds`: ESyS's scatter between
+realizations, beside the YADE/ESyS difference). Calving (`calving`: scenarios of the calving section) runs on the
+YADE scene's ice packing and settled water (rule calving_settle).
 
 A packing of another seed is named `<packing>@s<seed>` (the config's packing with only its seed changed).
 """
-from plan import brazilian, radius_ratio, stretching, uniaxial_compression
+from plan import brazilian, calving, radius_ratio, stretching, uniaxial_compression
 from plan.config import results, table
 from plan.packings import resolved, spec_file
 
@@ -169,6 +170,32 @@ def stretching_records(config, engine):
     return [stretching.record(config, r, folder) for r in stretching_runs(config)]
 
 
+def calving_cases(config):
+    """The calving scenarios ESyS runs (`engine_comparison.calving`, run ids of the calving section)."""
+    return list(section(config).get("calving") or [])
+
+
+def calving_params(config, scenario):
+    """The YADE calving run's own parameters (SI) of the scenario, plus ESyS's settings."""
+    params = calving.run_params(config, scenario)
+    params.update(esys_settings(config))
+    return params
+
+
+def calving_ice_file(config, ext="h5"):
+    return packing_file(config, config[calving.NAME]["ice_packing"], ext)
+
+
+def esys_calving_record(config, scenario):
+    return results(config, "runs", "esys", "calving", f"{scenario}.h5")
+
+
+def calving_records(config, engine):
+    if engine == "esys":
+        return [esys_calving_record(config, s) for s in calving_cases(config)]
+    return [calving.record(config, s) for s in calving_cases(config)]
+
+
 def outputs(config):
-    any_case = cases(config) or section(config).get("brazilian") or stretching_runs(config)
+    any_case = cases(config) or section(config).get("brazilian") or stretching_runs(config) or calving_cases(config)
     return [table(config, "engine_comparison", ext) for ext in ("csv", "md")] if any_case else []

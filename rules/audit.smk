@@ -63,8 +63,9 @@ rule leave_out_savings:
 
 rule claims_before_after:
     # Every claim's verdict through the kept stages (the grown packings; GenGeo's with YADE's own conventions, kept in
-    # tables/grown_packer/ and tables/yade_model/; the R^2- and count-based tests before issue 21 in tables/esys_model/)
-    # beside today's (issues 11, 20, 21): a verdict that moves is a finding.
+    # tables/grown_packer/ and tables/yade_model/; the R^2- and count-based tests before issue 21 in tables/esys_model/;
+    # the planar calving scene before issue 22 in tables/planar_calving/) beside today's (issues 11, 20, 21, 22): a
+    # verdict that moves is a finding.
     input:
         before=lambda wildcards: audit.claims_inputs(config)[0],
         after=lambda wildcards: audit.claims_inputs(config)[1],

@@ -44,6 +44,8 @@ if not TABLES_ONLY:
             f"{RESULTS}/logs/calving/{{scenario}}.log",
         benchmark:
             f"{RESULTS}/benchmarks/calving/{{scenario}}.tsv"
+        # the longest jobs of the study (4-6 minutes each): started first, so that the study does not end on one alone
+        priority: 1
         threads: 1
         resources:
             **resources_for("calving_run"),
@@ -75,7 +77,7 @@ rule calving_tables:
         scatter=scatter_arg,
         ladder=ladder_arg,
         ladder_digest=ladder_digest,
-        **(calving.analysis_params(config) if enabled(config, "calving") else {"main_event_fraction": 0, "onset_threshold": 0}),
+        **(calving.analysis_params(config) if enabled(config, "calving") else {"main_event_fraction": 0, "onset_fraction": 0}),
     log:
         f"{RESULTS}/logs/calving_tables.log",
     benchmark:
@@ -85,4 +87,4 @@ rule calving_tables:
     shell:
         "{params.python} -m analysis.calving_tables --records {input.records} --reference {params.reference}"
         " --tables {params.tables} --figures {params.figures}"
-        " --main-event-fraction {params.main_event_fraction} --onset-threshold {params.onset_threshold} {params.scatter} {params.ladder} > {log} 2>&1"
+        " --main-event-fraction {params.main_event_fraction} --onset-fraction {params.onset_fraction} {params.scatter} {params.ladder} > {log} 2>&1"

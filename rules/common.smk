@@ -8,8 +8,8 @@ import shutil
 import sys
 
 sys.path.insert(0, workflow.basedir)
-from plan import (audit, brazilian, calibration, calving, engine_comparison, ladder, packings, radius_ratio,  # noqa: E402
-                  sample_size, stability, stretching, uncertainty, uniaxial_compression)
+from plan import (audit, brazilian, calibration, calving, calving_cohesion, engine_comparison, ladder, packings,  # noqa: E402
+                  radius_ratio, sample_size, stability, stretching, uncertainty, uniaxial_compression)
 from plan.checks import require, validate_config  # noqa: E402
 from plan.config import enabled, resources, retries, study_reference_files as reference_files  # noqa: E402
 from plan.scenes import SCENES, study_outputs as study_targets  # noqa: E402
@@ -211,6 +211,11 @@ def get_esys_stretching_params(wildcards):
                                                        wildcards.seed_tag))
 
 
+def get_esys_calving_params(wildcards):
+    require("engine_comparison", config)
+    return to_json(engine_comparison.calving_params(config, wildcards.scenario))
+
+
 # ------------------------------------------------------------------------------------------------
 # Calibration (rules/calibration.smk): what depends on Snakemake's checkpoints (a batch's samples, when the
 # iterations stop) is here; everything else in plan/calibration.py.
@@ -290,3 +295,19 @@ def get_sample_size_params(engine):
 
 def get_sample_size_packing(ext="h5"):
     return lambda wildcards: sample_size.packing_file(config, wildcards.packing_id, ext)
+
+
+# ------------------------------------------------------------------------------------------------
+# Cohesion search (rules/calving_cohesion.smk): the calving run rule at the cohesions of `calving_cohesion`
+
+
+def get_calving_cohesion_params(wildcards):
+    require("calving_cohesion", config)
+    return to_json(calving_cohesion.params_of(config, wildcards.scenario, wildcards.cohesion))
+
+
+def calving_cohesion_targets():
+    """What `snakemake calving_cohesion` builds; a section that does not fit the calving scene is refused first."""
+    if "calving_cohesion" in sys.argv[1:]:
+        require("calving_cohesion", config)
+    return calving_cohesion.outputs(config)

@@ -1,6 +1,7 @@
-# The study's own engine beside YADE (issues 12, 20): ESyS-Particle 2.3.5 runs of the compression, Brazilian and
-# stretching scenes on the same GenGeo packings (.geo) and parameters as the YADE runs, and on packings of other seeds
-# (`<packing>@s<seed>`, ESyS's scatter between realizations), one table with the study's, ESyS's and YADE's numbers.
+# The study's own engine beside YADE (issues 12, 20, 22): ESyS-Particle 2.3.5 runs of the compression, Brazilian,
+# stretching and calving scenes on the same GenGeo packings (.geo) and parameters as the YADE runs, and on packings of
+# other seeds (`<packing>@s<seed>`, ESyS's scatter between realizations), one table with the study's, ESyS's and
+# YADE's numbers.
 # `snakemake engine_comparison` (not in the default target; README gives its time).
 # Cases, parameters and records: plan/engine_comparison.py; checks: plan/checks.py (engine_problems).
 
@@ -86,9 +87,37 @@ if not TABLES_ONLY:
             ESYS_LAUNCH
 
 
+    rule esys_calving_run:
+        # One calving scenario in ESyS-Particle 2.3.5 (esys_scripts/calving.py): the YADE scene's GenGeo ice block (its
+        # .geo) and settled water (rule calving_settle), the YADE run's parameters.
+        input:
+            packing=lambda wildcards: engine_comparison.calving_ice_file(config),
+            geo=lambda wildcards: engine_comparison.calving_ice_file(config, "geo"),
+            water=lambda wildcards: calving.water_settled(config),
+            scene="esys_scripts/calving.py",
+            shared=ESYS_SHARED,
+        output:
+            record=f"{RESULTS}/runs/esys/calving/{{scenario}}.h5",
+        params:
+            run=get_esys_calving_params,
+            **ESYS_LAUNCH_PARAMS,
+        log:
+            f"{RESULTS}/logs/esys/calving/{{scenario}}.log",
+        benchmark:
+            f"{RESULTS}/benchmarks/esys/calving/{{scenario}}.tsv"
+        wildcard_constraints:
+            scenario="h[0-9.]+_L[0-9.]+",
+        threads: lambda wildcards: engine_comparison.esys(config)["workers"]
+        resources:
+            **resources_for("calving_run"),
+        shell:
+            ESYS_LAUNCH.replace(" --params", " --water {input.water} --params")  # the scene's second input
+
+
 rule engine_comparison_table:
     # Per case and quantity the study's, ESyS's and YADE's numbers: compression macro E/micro E, macro nu, peak
-    # stress, outcome, energy shares; Brazilian Pmax, d_c; stretching macro E, strength.
+    # stress, outcome, energy shares; Brazilian Pmax, d_c; stretching macro E, strength; calving event times, design
+    # goals and receiver peaks.
     input:
         esys=engine_comparison.compression_records(config, "esys"),
         yade=engine_comparison.compression_records(config, "yade"),
@@ -96,6 +125,8 @@ rule engine_comparison_table:
         brazilian_yade=engine_comparison.brazilian_records(config, "yade"),
         stretching_esys=engine_comparison.stretching_records(config, "esys"),
         stretching_yade=engine_comparison.stretching_records(config, "yade"),
+        calving_esys=engine_comparison.calving_records(config, "esys"),
+        calving_yade=engine_comparison.calving_records(config, "yade"),
         scatter=engine_comparison.scatter_files(config),
         study=reference_files(config, "table2_uniaxial_micro_macro_940.csv", "table4_uniaxial_micro_macro_2260.csv",
                                     "table6_uniaxial_potential_energy_shares.csv",
@@ -115,7 +146,8 @@ rule engine_comparison_table:
         scatter=lambda wildcards: json.dumps(engine_comparison.scatter_records(config)),
         opt=lambda wildcards, input: " ".join(
             f"--{key.replace('_', '-')} " + " ".join(getattr(input, key))
-            for key in ("esys", "yade", "brazilian_esys", "brazilian_yade", "stretching_esys", "stretching_yade")
+            for key in ("esys", "yade", "brazilian_esys", "brazilian_yade", "stretching_esys", "stretching_yade",
+                        "calving_esys", "calving_yade")
             if len(getattr(input, key))),
     log:
         f"{RESULTS}/logs/engine_comparison_table.log",

@@ -24,6 +24,7 @@ CONFIGS = {
     "smoke": ["config/smoke.yaml"],
     "paper": ["config/paper.yaml"],
     "own_material": ["config/examples/own_material.yaml"],
+    "calving_planar": ["config/examples/calving_planar.yaml"],
     "calibration": ["config/calibration_identify.yaml", "config/calibration_sandstone.yaml"],
 }
 TARGETS = ["all", "study", "ladder", "radius_ratio", "engine_comparison", "leave_out_savings", "stability",

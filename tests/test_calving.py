@@ -24,9 +24,9 @@ TARGETS = ["tables/calving_receivers.csv", "tables/calving_receivers.md", "table
 
 @pytest.mark.parametrize("rate_hz", [200.0, 1000.0])
 def test_receiver_on_free_falling_particle_reads_g(rate_hz):
-    r = run_yade_json("yade_scripts/calving_free_fall.py", rate_hz, 9.4e-5)
-    ay, ax, az = np.array(r["ay"]), np.array(r["ax"]), np.array(r["az"])
-    assert len(ay) == 50
+    r = run_yade_json("yade_scripts/calving_free_fall.py", rate_hz, 9.4e-5, 1)
+    ay, ax, az = np.array(r["probe_ay"]), np.array(r["probe_ax"]), np.array(r["probe_az"])
+    assert len(ay) == 50 and r["members"] == 1
     # every sample, not only the mean, reads -g within 1 %
     assert np.all(np.abs(ay / -r["g"] - 1.0) < 0.01), ay
     assert np.all(np.abs(ax) < 1e-9) and np.all(np.abs(az) < 1e-9)
@@ -34,8 +34,20 @@ def test_receiver_on_free_falling_particle_reads_g(rate_hz):
     assert r["interval"] == pytest.approx(r["steps_per_sample"] * 9.4e-5, rel=1e-12)
     assert abs(r["interval"] - 1.0 / rate_hz) <= 0.5 * 9.4e-5  # the nearest whole number of steps
     t = np.arange(1, 51) * r["interval"]
-    assert np.allclose(r["y"], 100.0 - 0.5 * r["g"] * t ** 2, atol=2e-3)
+    assert np.allclose(r["probe_y"], 100.0 - 0.5 * r["g"] * t ** 2, atol=2e-3)
     assert r["vy_final"] == pytest.approx(-r["g"] * t[-1], rel=1e-6)
+
+
+def test_neighbourhood_receiver_on_free_falling_group_reads_g():
+    # 27 spheres of unequal mass pushing each other apart while they fall: the group's mass-weighted mean reads -g
+    r = run_yade_json("yade_scripts/calving_free_fall.py", 200.0, 9.4e-5, 3)
+    assert r["members"] == 27 and r["contacts"] > 0
+    ay = np.array(r["probe_ay"])
+    assert np.all(np.abs(ay / -r["g"] - 1.0) < 0.01), ay
+    assert np.all(np.abs(r["probe_ax"]) < 0.01 * r["g"]) and np.all(np.abs(r["probe_az"]) < 0.01 * r["g"])
+    # negative control: one member, pushed by its neighbours, does not read -g (so the check can fail)
+    member = np.array(r["member_ay"])
+    assert np.max(np.abs(member / -r["g"] - 1.0)) > 0.5
 
 
 def test_study_unit_map():
@@ -108,6 +120,9 @@ def test_smoke_block_breaks_off_and_receivers_record(calving_smoke):
     assert a["status"] == "ok", a["stop_reason"]
     assert a["stop_reason"].startswith("end:"), a["stop_reason"]
     assert a["detached"] and a["falling_particles"] > 0
+    # the study's design goals at the smoke's cohesion: the main body stands, the block breaks into pieces
+    assert a["main_body_kept_fraction"] >= 0.95, a["main_body_kept_fraction"]
+    assert a["falling_fragments_ge3"] >= 2 or a["largest_fragment_share"] < 0.8  # the claim's rule (calving_tables)
     assert 0.0 <= a["t_crack"] < a["t_impact"]
     # the block cannot reach the water faster than free fall from the fall height
     assert a["t_impact"] > a["t_free_fall"]
@@ -125,12 +140,17 @@ def test_smoke_block_breaks_off_and_receivers_record(calving_smoke):
         key = f"{r['medium']}_{r['name']}"
         for q in ("ax", "ay", "az", "x", "y", "z"):
             assert np.all(np.isfinite(s[f"{key}_{q}"])), key + q
-        assert np.all(s[key + "_az"] == 0.0)  # planar: z blocked
-        assert r["distance_to_target"] < 2 * r["radius"] + 0.2  # the particle nearest to the receiver's place
-    # R1, at the surface near the impact, sees the impact far above its noise before it
+        # a neighbourhood: the particles within the stated radius, their mass centre near the receiver's place
+        assert r["members"] >= 2 and r["radius_m"] == rec.params["receivers"]["radius_m"]
+        assert r["distance_to_target"] < r["radius_m"]
+    assert a["planar"].startswith("no")  # 3-D blocks: the particles move out of the plane too
+    assert np.any(s["water_R1_az"] != 0.0)
+    # R1, at the surface near the impact, sees the impact far above its noise while nothing can have reached the
+    # water yet (free fall from the ledge): loose spheres of the main body's edge (GenGeo's clusters never bonded to
+    # the block, no part of the falling block whose first contact is t_impact) may reach it before the block does
     t, ax, ay, az = calving.receiver_series(rec, "water", "R1")
-    mag = np.hypot(ax, ay)
-    assert mag[t > a["t_impact"]].max() > 10 * mag[t < a["t_impact"] - 0.02].max()
+    mag = np.sqrt(ax ** 2 + ay ** 2 + az ** 2)
+    assert mag[t > a["t_impact"]].max() > 10 * mag[t < a["t_free_fall"] - 0.02].max()
     # snapshots before release, at first contact and at the end, one row per particle
     for k in ("snapshot_release", "snapshot_impact", "snapshot_end"):
         assert rec.datasets[k].shape == (a["particles"], 4)

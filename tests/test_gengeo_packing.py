@@ -150,7 +150,8 @@ def test_inverted_radius_range():
 @pytest.mark.parametrize("name, radius_range, smallest", [
     ("stretching_plate", [6e-4, 7e-4], "lz = 0.001 m"),         # box 10 x 10 x 1 mm
     ("brazilian_g200", [2.6e-3, 3e-3], "height = 0.005 m"),      # disc radius 5 mm, thickness 5 mm
-    ("calving_ice", [5.5, 6.0], "ly = 10 m")])                  # slab: its depth lz = 2 m does not bound it
+    ("calving_ice", [1.1, 1.2], "lz = 2 m"),                    # 3-D block 46 x 10 x 2 m
+    ("calving_ice_planar", [5.5, 6.0], "ly = 10 m")])           # slab: its depth lz = 2 m does not bound it
 def test_volume_without_room_for_one_particle(name, radius_range, smallest):
     config = default_config()
     config["packings"][name]["radius_range"] = radius_range

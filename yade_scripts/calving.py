@@ -11,8 +11,9 @@ wall at x = 30 m. The ice is 10 m high; it reaches `overhang_m` (9, 10 or 11 m) 
 which is the part that falls (volume overhang x 10 m x 2 m). The ledge is `height_m` above the settled
 water surface (the study's GenGeo script is the 10 m case: ledge at y = 10, water top at y = 0).
 
-Planar model: one layer of spheres in the mid-plane z = 1 m of the 2 m deep model, z translation and
-x, y rotations blocked (the front/back walls of the study then never touch a particle and are left out).
+3-D blocks (default, Appendix B): GenGeo's 3-D packings (shape box) of the ice and the water, 2 m deep between the
+front and back plane walls z = 0 and z = 2 m. Planar option (packings of shape slab): one layer of spheres in the
+mid-plane z = 1 m, z translation and x, y rotations blocked, front and back walls left out (nothing touches them).
 
 Sequence: water settled beforehand (calving_settle.py, cached); ice bonded with the beam law of the run's
 `engine_model` (esys: ESyS's beam, moments and breaking rule; yade: Eq. 17-19 and YADE's force criterion;
@@ -21,8 +22,8 @@ temporary continuation of the ledge and local damping `preload.damping`, until e
 release (time origin of the record): the support is removed and damping set to `damping` (0: the
 study's viscous damping 0.002 1/s is negligible), so the overhang breaks off under its own weight
 from a main body already in equilibrium.
-Receivers (6 in the water, 4 in the main ice body, see calving_receivers.py) are sampled every
-`sample_steps`; with them the intact-bond count, the falling block's centroid, and contact with water.
+Receivers (6 in the water, 4 in the main ice body: the particles within `receivers.radius_m` of each point,
+see calving_receivers.py) are sampled every `sample_steps`; with them the intact-bond count, the falling block's centroid, and contact with water.
 Stops `after_impact_s` after the block first touches the water, or if it has not broken off after
 `detach_timeout_s`, or at `max_time_s`, or when the watchdog sees a numerical blow-up.
 """
@@ -45,7 +46,7 @@ from dem.provenance import provenance  # noqa: E402
 from dem.records import Record  # noqa: E402
 from dem.run_loop import advance, install_signal_handlers, run_until  # noqa: E402
 from dem.time_step import apply_network_bound, choose_time_step, describe_time_step  # noqa: E402
-from calving_receivers import Receivers, nearest  # noqa: E402
+from calving_receivers import Receivers, nearest, within  # noqa: E402
 
 args, p = parse_args(extra=["ice", "water"])
 install_signal_handlers()
@@ -58,8 +59,10 @@ gravity = p["gravity"]
 # --- particles ---------------------------------------------------------------------------------------
 ice_c, ice_r, ice_pack = load_packing(args.ice)
 water_c, water_r, water_attrs = load_packing(args.water)
-if ice_pack.get("shape") != "slab":
-    raise SystemExit("the ice packing must be a slab (planar) packing")
+if ice_pack.get("shape") not in ("box", "slab") or water_attrs.get("shape") != ice_pack.get("shape"):
+    raise SystemExit(f"ice and water must both be 3-D blocks (shape box) or both planar (slab), got ice "
+                     f"{ice_pack.get('shape')} and water {water_attrs.get('shape')}")
+planar = ice_pack["shape"] == "slab"
 lx, ly, lz = ice_pack["dims"]
 if lx < right_x - edge_x + p["overhang_m"]:
     raise SystemExit(f"ice packing {lx} m long is shorter than main body {right_x - edge_x} m + overhang {p['overhang_m']} m")
@@ -84,25 +87,33 @@ wall_young_, walls_exact = wall_young(p["wall_young_Pa"], contact_young(min(E_ic
 wall_mat = O.materials.append(wall_material(wall_young_))
 
 
-def planar_sphere(c, r, mat):
+def add_sphere(c, r, mat):
     b = utils.sphere(tuple(c), float(r), material=mat)
-    b.state.blockedDOFs = "zXY"
+    if planar:
+        b.state.blockedDOFs = "zXY"
     return O.bodies.append(b)
 
 
-ice_ids = [planar_sphere(c, r, ice_mat) for c, r in zip(ice_c, ice_r)]
+ice_ids = [add_sphere(c, r, ice_mat) for c, r in zip(ice_c, ice_r)]
 ice_body_of_row = [None] * len(keep)
 for row, body in zip(ice_rows, ice_ids):
     ice_body_of_row[row] = body
-water_ids = [planar_sphere(c, r, water_mat) for c, r in zip(water_c, water_r)]
+water_ids = [add_sphere(c, r, water_mat) for c, r in zip(water_c, water_r)]
 water_set = set(water_ids)
 overhang_ids = [i for i, c in zip(ice_ids, ice_c) if c[0] < edge_x]
 main_ids = [i for i, c in zip(ice_ids, ice_c) if c[0] >= edge_x]
+# The crack is rough, a particle or two either side of the cliff edge: the design goals are read outside a fracture
+# zone of main_body_margin_m either side of it (broken off: the overhang beyond it; kept: the main body behind it).
+margin = p["main_body_margin_m"]
 
-# --- walls: planes at x = -40 and x = 30, facets for ledge, cliff face and tank bottom (Appendix B meshes)
+# --- walls: planes at x = -40, x = 30 (and z = 0, z = lz in 3-D), facets for ledge, cliff face and tank bottom
+# (Appendix B's mesh files)
 z0, z1 = 0.0, lz
 O.bodies.append(utils.wall((left_x, 0, 0), axis=0, sense=1, material=wall_mat))
 O.bodies.append(utils.wall((right_x, 0, 0), axis=0, sense=-1, material=wall_mat))
+if not planar:
+    O.bodies.append(utils.wall((0, 0, z0), axis=2, sense=1, material=wall_mat))
+    O.bodies.append(utils.wall((0, 0, z1), axis=2, sense=-1, material=wall_mat))
 
 
 def quad(a, b, c, d):
@@ -149,27 +160,20 @@ ice_c = np.array([c for i, c in zip(ice_ids, ice_c) if i in bonded_ids])
 ice_ids = [i for i in ice_ids if i in bonded_ids]
 overhang_ids = [i for i in overhang_ids if i in bonded_ids]
 main_ids = [i for i in main_ids if i in bonded_ids]
+overhang_far = [i for i, c in zip(ice_ids, ice_c) if c[0] <= edge_x - margin]
 bonds = [i.phys for i in bond_list]  # the physics objects outlive an erased interaction (cohesionBroken stays)
 bond_pairs = [(i.id1, i.id2) for i in bond_list]
 
 # --- receivers -----------------------------------------------------------------------------------------
 sample_steps = max(1, int(round(1.0 / (p["sample_rate_hz"] * O.dt))))
 interval = sample_steps * O.dt
-names, ids, defs = [], [], []
-for rec in p["receivers"]["water"]:
-    target = (rec["x"], surface_y - rec["depth"])
-    names.append("water_" + rec["name"])
-    ids.append(nearest(water_ids, target))
-    defs.append({"name": rec["name"], "medium": "water", "target": target})
-for rec in p["receivers"]["ice"]:
-    target = (rec["x"], ledge_y + rec["height"])
-    names.append("ice_" + rec["name"])
-    ids.append(nearest(main_ids, target))
-    defs.append({"name": rec["name"], "medium": "ice", "target": target})
-for d, i in zip(defs, ids):
-    pos = O.bodies[i].state.pos
-    d.update({"id": i, "x0": pos[0], "y0": pos[1], "z0": pos[2], "radius": O.bodies[i].shape.radius,
-              "distance_to_target": math.hypot(pos[0] - d["target"][0], pos[1] - d["target"][1])})
+receiver_radius = p["receivers"]["radius_m"]
+names, defs = [], []
+for medium, candidates, origin_y, level in (("water", water_ids, surface_y, "depth"), ("ice", main_ids, ledge_y, "height")):
+    for rec in p["receivers"][medium]:
+        names.append(f"{medium}_{rec['name']}")
+        defs.append({"name": rec["name"], "medium": medium, "candidates": candidates,
+                     "target": (rec["x"], origin_y + (-rec[level] if medium == "water" else rec[level]), 0.5 * lz)})
 
 # --- preload: everything at rest under gravity, the overhang on its temporary support, damped -------------
 newton = [e for e in O.engines if isinstance(e, NewtonIntegrator)][0]
@@ -194,10 +198,17 @@ for b in support:
     O.bodies.erase(b)
 newton.damping = p["damping"]
 t_release = O.time
-receivers = Receivers(names, ids, interval)
+# the receivers' groups are taken at release, the ice and water at rest in their places
+groups = [within(d["candidates"], d["target"], receiver_radius) for d in defs]
+singles = [nearest(d.pop("candidates"), d["target"]) for d in defs]
+receivers = Receivers(names, groups, interval, singles)
+for k, (d, members) in enumerate(zip(defs, groups)):
+    x0, y0, z0_ = receivers.centre(k)
+    d.update({"members": len(members), "mass_kg": receivers.mass[k], "radius_m": receiver_radius,
+              "ids": members, "single_id": singles[k], "x0": x0, "y0": y0, "z0": z0_,
+              "distance_to_target": math.dist((x0, y0, z0_), d["target"])})
 
 # --- falling block: connectivity, centroid, first contact with the water ---------------------------------
-anchor = nearest(main_ids, (right_x - 5.0, ledge_y + 5.0))
 overhang_set = set(overhang_ids)
 mass = {i: O.bodies[i].state.mass for i in ice_ids}
 overhang_mass = sum(mass[i] for i in overhang_ids)
@@ -218,6 +229,26 @@ def components():
             if ra != rb:
                 parent[ra] = rb
     return {i: find(i) for i in ice_ids}
+
+
+main_margin = [i for i, c in zip(ice_ids, ice_c) if c[0] >= edge_x + margin]
+
+
+def main_body_root(comp):
+    """The main body: the bonded cluster holding most of the ice more than main_body_margin_m behind the edge."""
+    counts = {}
+    for i in main_margin:
+        counts[comp[i]] = counts.get(comp[i], 0) + 1
+    return max(counts, key=counts.get)
+
+
+# The main body at release: GenGeo's bond network leaves a few small clusters (2-8 spheres, about 2 % of the main
+# body) bonded to each other but not to the block; they were never part of it, so "kept" counts the block's own.
+comp_release = components()
+root_release = main_body_root(comp_release)
+main_block = [i for i in main_margin if comp_release[i] == root_release]
+# ... and they are no part of what falls either: the falling ice is what leaves the main body
+loose = {i for i in main_ids if comp_release[i] != root_release}
 
 
 def centroid(ids_):
@@ -273,12 +304,12 @@ def sample():
         events["t_crack"] = now
     if math.isnan(events["t_detach"]):
         comp = components()
-        root = comp[anchor]
-        still = [i for i in overhang_ids if comp[i] == root]
-        events["detached_fraction"] = 1.0 - len(still) / len(overhang_ids)
+        root = main_body_root(comp)
+        still = [i for i in overhang_far if comp[i] == root]
+        events["detached_fraction"] = 1.0 - len(still) / len(overhang_far)
         if events["detached_fraction"] >= p["detach_fraction"]:
             events["t_detach"] = now
-            events["falling_ids"] = [i for i in ice_ids if comp[i] != root]
+            events["falling_ids"] = [i for i in ice_ids if comp[i] != root and i not in loose]
     falling = events["falling_ids"]
     x, y, vx, vy = centroid(falling)
     row.update({"block_x": x, "block_y": y, "block_vx": vx, "block_vy": vy,
@@ -323,12 +354,11 @@ status = "unstable" if reason.startswith("unstable") else "ok"
 
 # --- design goals: main body intact, falling block broken up --------------------------------------------
 comp = components()
-root = comp[anchor]
+root = main_body_root(comp)
 initial = {i: c for i, c in zip(ice_ids, ice_c)}
-main_margin = [i for i in main_ids if initial[i][0] >= edge_x + p["main_body_margin_m"]]
-main_kept = sum(1 for i in main_margin if comp[i] == root) / len(main_margin)
-main_drop = max(initial[i][1] - O.bodies[i].state.pos[1] for i in main_margin)
-falling = [i for i in ice_ids if comp[i] != root]
+main_kept = sum(1 for i in main_block if comp[i] == root) / len(main_block)
+main_drop = max(initial[i][1] - O.bodies[i].state.pos[1] for i in main_block)
+falling = [i for i in ice_ids if comp[i] != root and i not in loose]
 fragment_sizes = {}
 for i in falling:
     fragment_sizes[comp[i]] = fragment_sizes.get(comp[i], 0) + 1
@@ -379,6 +409,7 @@ record.write(args.out, provenance(p, timestep, {
     "detached": not math.isnan(events["t_detach"]),
     "detached_fraction": events["detached_fraction"],
     "main_body_kept_fraction": main_kept,
+    "main_body_bonded_at_release": len(main_block) / len(main_margin),
     "main_body_max_drop_m": main_drop,
     "falling_particles": len(falling),
     "falling_fragments": len(fragment_sizes),
@@ -389,7 +420,9 @@ record.write(args.out, provenance(p, timestep, {
     "ice_packing_file": os.path.abspath(args.ice),
     "water_file": os.path.abspath(args.water),
     "ice_packing": ice_pack,
-    "planar": "z translation and x, y rotations blocked; spheres in the mid-plane z = lz/2",
+    "planar": ("z translation and x, y rotations blocked; spheres in the mid-plane z = lz/2" if planar
+               else "no: 3-D blocks between the walls z = 0 and z = lz"),
+    "receiver_radius_m": receiver_radius,
 }), extra_datasets=snapshots)
 log(f"done: {reason}; detach {events['t_detach']:.3f} s, impact {events['t_impact']:.3f} s "
         f"(free fall {t_free:.3f} s); broken bonds {bonds_initial - sum(1 for b in bonds if not b.cohesionBroken)}"

@@ -1,49 +1,94 @@
-"""Receivers of the calving scene: particles whose acceleration is sampled at a fixed rate.
+"""Receivers of the calving scene: neighbourhoods of particles whose mean acceleration is sampled at a fixed rate.
 
-Used by `calving.py` and by `calving_free_fall.py` (the check that a receiver on a particle in free
-fall reads g). Runs inside YADE (Debian's system Python).
+Used by `calving.py` and by `calving_free_fall.py` (the check that a receiver on a group in free fall reads -g).
+Runs inside YADE (Debian's system Python).
 
-A receiver is one particle. Every `sample_steps` time steps (a fixed sampling interval
-T = sample_steps x dt, not every step) it stores its position and its mean acceleration over the
-interval just ended, a = (v(t) - v(t - T)) / T. This is the kinematic acceleration (a particle at rest
-reads 0, one in free fall reads -g in y) and the mean over the interval is a box filter: contact
-rattling far above the sampling rate 1/T averages out instead of aliasing into the record, which a
-single-step force/mass reading would not do.
+A receiver is a point and the group of particles whose centres lie within a stated radius of it when the record
+starts (release). Every `sample_steps` time steps (a fixed sampling interval T = sample_steps x dt, not every step)
+it stores the group's mass centre and its mass-weighted mean acceleration over the interval just ended,
+a = (P(t) - P(t - T)) / (M T), P the group's momentum and M its mass. This is the kinematic acceleration (a group at
+rest reads 0, one in free fall -g in y); the mean over the interval is a box filter in time (contact rattling far
+above 1/T averages out instead of aliasing into the record) and the mean over the group one in space: a single
+particle's reading is one collision, which does not converge with dt or resolution (docs/calving.md, Receivers).
+The group is Lagrangian (the same particles all along): water particles drift little over a record. Beside each
+group the particle nearest to the point is sampled the same way (columns `<name>_single_a{x,y,z}`): the former
+one-particle receiver, kept for the convergence comparison of the ladder (docs/error_vs_runtime.md).
 """
 from yade import *  # noqa: F401,F403
 
 
 class Receivers:
-    """A set of named receiver particles sampled together."""
+    """Named receiver groups sampled together."""
 
-    def __init__(self, names, ids, interval):
+    def __init__(self, names, groups, interval, singles=None):
         self.names = list(names)
-        self.ids = list(ids)
+        self.groups = [list(g) for g in groups]
+        self.singles = list(singles) if singles else []
+        if self.singles and len(self.singles) != len(self.names):
+            raise ValueError("one single particle per receiver, or none")
+        if any(not g for g in self.groups):
+            raise ValueError("a receiver without particles: " + ", ".join(n for n, g in zip(self.names, self.groups) if not g))
+        self.mass = [sum(O.bodies[i].state.mass for i in g) for g in self.groups]
         self.interval = float(interval)
-        # copies: `state.vel` is a live view of the body's velocity, not a snapshot
-        self.previous = [tuple(O.bodies[i].state.vel) for i in self.ids]
+        self.previous = [self._momentum(k) for k in range(len(self.groups))]
+        self.previous_single = [tuple(O.bodies[i].state.vel) for i in self.singles]  # copies, not live views
+
+    def _momentum(self, k):
+        p = [0.0, 0.0, 0.0]
+        for i in self.groups[k]:
+            s = O.bodies[i].state
+            m, v = s.mass, s.vel
+            p[0] += m * v[0]
+            p[1] += m * v[1]
+            p[2] += m * v[2]
+        return p
+
+    def centre(self, k):
+        c = [0.0, 0.0, 0.0]
+        for i in self.groups[k]:
+            s = O.bodies[i].state
+            m, x = s.mass, s.pos
+            c[0] += m * x[0]
+            c[1] += m * x[1]
+            c[2] += m * x[2]
+        return [q / self.mass[k] for q in c]
 
     def columns(self):
-        """Record columns: for each receiver ax, ay, az (m/s2) and x, y, z (m)."""
-        return [f"{n}_{q}" for n in self.names for q in ("ax", "ay", "az", "x", "y", "z")]
+        """Record columns: for each receiver ax, ay, az (m/s2) and the group's mass centre x, y, z (m)."""
+        return ([f"{n}_{q}" for n in self.names for q in ("ax", "ay", "az", "x", "y", "z")]
+                + [f"{n}_single_a{q}" for n in self.names[:len(self.singles)] for q in "xyz"])
 
     def sample(self):
-        """Mean acceleration over the interval just ended and the present position of each receiver."""
+        """Mean acceleration over the interval just ended and the present mass centre of each receiver."""
         row = {}
-        for k, (name, body_id) in enumerate(zip(self.names, self.ids)):
-            state = O.bodies[body_id].state
-            v = tuple(state.vel)
-            pos = tuple(state.pos)
+        for k, name in enumerate(self.names):
+            p = self._momentum(k)
+            centre = self.centre(k)
             for axis, q in enumerate("xyz"):
-                row[f"{name}_a{q}"] = (v[axis] - self.previous[k][axis]) / self.interval
-                row[f"{name}_{q}"] = pos[axis]
-            self.previous[k] = v
+                row[f"{name}_a{q}"] = (p[axis] - self.previous[k][axis]) / (self.mass[k] * self.interval)
+                row[f"{name}_{q}"] = centre[axis]
+            self.previous[k] = p
+        for k, body_id in enumerate(self.singles):
+            v = tuple(O.bodies[body_id].state.vel)
+            for axis, q in enumerate("xyz"):
+                row[f"{self.names[k]}_single_a{q}"] = (v[axis] - self.previous_single[k][axis]) / self.interval
+            self.previous_single[k] = v
         return row
 
 
+def within(candidates, target, radius):
+    """Ids among `candidates` whose centres lie within `radius` of the point `target` (x, y, z); if none does,
+    the nearest one (a radius below the particle spacing degenerates to the one-particle receiver)."""
+    def distance2(i):
+        p = O.bodies[i].state.pos
+        return sum((p[a] - target[a]) ** 2 for a in range(3))
+    inside = [i for i in candidates if distance2(i) <= radius * radius]
+    return inside or [min(candidates, key=distance2)]
+
+
 def nearest(candidates, target):
-    """Id of the body among `candidates` whose centre is nearest to the point `target` (x, y)."""
+    """Id of the body among `candidates` whose centre is nearest to the point `target` (x, y[, z])."""
     def distance(i):
         p = O.bodies[i].state.pos
-        return (p[0] - target[0]) ** 2 + (p[1] - target[1]) ** 2
+        return sum((p[a] - target[a]) ** 2 for a in range(len(target)))
     return min(candidates, key=distance)

@@ -2,9 +2,9 @@
 
     yade -n -j1 -x yade_scripts/calving_settle.py --packing WATER_PACKING.h5 --params P.json --out SETTLED.h5
 
-The water packing (shape slab: one layer of unbonded spheres, 35 m x 20 m, grown frictionless inside
-its walls) is placed in the tank of Appendix B (x from -40 to -5 m, bottom at y = -20 m, the GenGeo
-block `woda`), given the water material (density 1000 kg/m3, frictional contacts as the study's
+The water packing (GenGeo's 3-D block `woda` of Appendix B, shape box 35 m x 20 m x 2 m; or shape slab, one
+planar layer of discs at z = lz/2, the cheap planar option) is placed in the tank of Appendix B (x from -40 to
+-5 m, bottom at y = -20 m, front and back walls at z = 0 and lz), given the water material (density 1000 kg/m3, frictional contacts as the study's
 FrictionPrms) and let fall under gravity until it is at rest: kinetic energy below `kinetic_tolerance`
 x m g H (H the tank depth) after at least `min_time_s`. Local damping is used here only, to reach rest
 quickly; the scene itself runs undamped. Written: centres, radii and the free-surface level (mean
@@ -47,8 +47,9 @@ def main():
     install_signal_handlers()
     wall_start = time.time()
     centres, radii, packing = load_packing(args.packing)
-    if packing.get("shape") != "slab":
-        raise SystemExit(f"calving water needs a slab packing, got {packing.get('shape')}")
+    planar = packing.get("shape") == "slab"
+    if packing.get("shape") not in ("slab", "box"):
+        raise SystemExit(f"calving water needs a box (3-D) or slab (planar) packing, got {packing.get('shape')}")
     g = p["tank"]
     lx, ly, lz = packing["dims"]
     shift = np.array([g["left_wall_x"], g["tank_bottom_y"], 0.0])
@@ -61,11 +62,15 @@ def main():
     ids = []
     for c, r in zip(centres, radii):
         b = utils.sphere(tuple(c + shift), float(r), material=water)
-        b.state.blockedDOFs = "zXY"  # planar: motion in the x-y plane only
+        if planar:
+            b.state.blockedDOFs = "zXY"  # motion in the x-y plane only
         ids.append(O.bodies.append(b))
     O.bodies.append(utils.wall((g["left_wall_x"], 0, 0), axis=0, sense=1, material=walls))
     O.bodies.append(utils.wall((g["ledge_edge_x"], 0, 0), axis=0, sense=-1, material=walls))
     O.bodies.append(utils.wall((0, g["tank_bottom_y"], 0), axis=1, sense=1, material=walls))
+    if not planar:  # the study's front and back walls (Appendix B: z = 0 and z = 2000 mm)
+        O.bodies.append(utils.wall((0, 0, 0), axis=2, sense=1, material=walls))
+        O.bodies.append(utils.wall((0, 0, lz), axis=2, sense=-1, material=walls))
     O.engines = [
         ForceResetter(),
         InsertionSortCollider([Bo1_Sphere_Aabb(), Bo1_Wall_Aabb()]),
@@ -95,7 +100,7 @@ def main():
         lambda s: f"time cap {p['max_time_s']} s" if s["time"] >= p["max_time_s"] else None,
     ]
     every = max(1, int(round(p["check_interval_s"] / O.dt)))
-    log(f"calving water settling: {len(ids)} particles, " + describe_time_step(timestep))
+    log(f"calving water settling: {len(ids)} particles ({'planar' if planar else '3-D'}), " + describe_time_step(timestep))
     reason, steps = run_until(every, sample, stops, 10 ** 9)
     settled = np.array([O.bodies[i].state.pos for i in ids])
     surface, lowest, highest = free_surface(settled, radii, g["left_wall_x"], g["ledge_edge_x"])
@@ -110,7 +115,7 @@ def main():
         attrs = provenance(p, timestep, {
             "scene": "calving_settle", "status": status, "stop_reason": reason, "steps": steps,
             "settle_time_s": O.time, "wall_seconds": time.time() - wall_start, "particles": len(ids),
-            "packing_file": os.path.abspath(args.packing), "packing": packing, "shape": "slab",
+            "packing_file": os.path.abspath(args.packing), "packing": packing, "shape": packing["shape"],
             "dims": [g["ledge_edge_x"] - g["left_wall_x"], ly, lz],
             "surface_y": surface, "surface_y_min": lowest, "surface_y_max": highest,
             "rmin": float(radii.min()), "rmax": float(radii.max()),

@@ -241,6 +241,8 @@ def main(argv=None):
     ap.add_argument("--resources", action="store_true", help="print the resources: block the estimate suggests")
     ap.add_argument("--measure", action="store_true", help="run the benchmarks and rewrite analysis/cost/throughput.csv")
     ap.add_argument("--scenes-only", action="store_true", help="--measure: keep the compression rows, re-measure the rest")
+    ap.add_argument("--only", nargs="+", metavar="SCENE", choices=["brazilian", "stretching", "calving"],
+                    help="--measure: re-measure these scenes alone (calving: with its settling), keep every other row")
     ap.add_argument("--sizes", type=int, nargs="*", default=[1500, 5000, 15000, 40000],
                     help="lattice benchmark sizes (particles) for --measure")
     ap.add_argument("--params-from", metavar="RECORD",
@@ -259,7 +261,7 @@ def main(argv=None):
         calibrate_stop(a.calibrate_stop)
     elif a.measure:
         from analysis.cost.measure import measure
-        measure(a.sizes, a.params_from, a.scenes_only)
+        measure(a.sizes, a.params_from, a.scenes_only, a.only)
     elif a.packings_made:
         from analysis.cost.measure import packings_made
         packings_made()

@@ -201,15 +201,19 @@ def time_scene(scene, inputs, params, workdir):
     return cpu, rss, attrs
 
 
-def measure_scenes():
+def measure_scenes(only=None):
+    """Rows of every scene but compression; `only`: the scenes (of SCENE_RUNS, each with its own kinds, e.g. calving
+    with calving_settle) re-measured alone, e.g. after one scene changed."""
     config = plan_config.load(overrides={"results_dir": MEASURE_DIR})
-    runs = {scene: plan_module.run_params(config, run_id) for scene, (plan_module, run_id, _, _) in SCENE_RUNS.items()}
-    inputs = {scene: scene_inputs(scene, config, run_id) for scene, (_, run_id, _, _) in SCENE_RUNS.items()}
-    esys_packings = {packings.packing_file(config, name) for _, _, name, _, _ in ESYS_RUNS.values()}
+    scene_runs = {s: v for s, v in SCENE_RUNS.items() if only is None or s in only}
+    runs = {scene: plan_module.run_params(config, run_id) for scene, (plan_module, run_id, _, _) in scene_runs.items()}
+    inputs = {scene: scene_inputs(scene, config, run_id) for scene, (_, run_id, _, _) in scene_runs.items()}
+    esys_packings = ({packings.packing_file(config, name) for _, _, name, _, _ in ESYS_RUNS.values()}
+                     if only is None else set())
     snakemake_make({"results_dir": MEASURE_DIR}, sorted({v for i in inputs.values() for v in i.values()} | esys_packings))
     rows = []
     with tempfile.TemporaryDirectory() as workdir:
-        for scene, (_, run_id, s1, sparse) in SCENE_RUNS.items():
+        for scene, (_, run_id, s1, sparse) in scene_runs.items():
             params = dict(runs[scene])
             if scene == "calving":  # the preload is set-up here: cut to its minimum
                 params["preload"] = dict(params["preload"], max_time_s=params["preload"]["min_time_s"])
@@ -220,6 +224,8 @@ def measure_scenes():
                 n_runs.append(min((time_scene(scene, inputs[scene], p, workdir) for _ in range(REPEATS)),
                                   key=lambda run: run[0]))
             rows.append(split_costs(scene, n_runs, os.path.basename(next(iter(inputs[scene].values())))))
+    if only is not None:
+        return rows + ([settle_row(config)] if "calving" in only else [])
     rows.append(settle_row(config))
     rows.append(gengeo_row(config))
     return rows + measure_esys(config)
@@ -344,8 +350,20 @@ def packings_made():
           f"{len(settles)} settled waters -> {os.path.relpath(SETTLE_TIMES, ROOT)}")
 
 
-def measure(sizes, params_from=None, scenes_only=False):
+def measure(sizes, params_from=None, scenes_only=False, only=None):
     started = time.time()
+    if only:
+        new = measure_scenes(set(only))
+        kinds = {r["kind"] for r in new}
+        rows = [r for r in read_csv(THROUGHPUT) if r["kind"] not in kinds]
+        with open(THROUGHPUT) as f:
+            head = [line[2:].rstrip("\n") for line in f if line.startswith("#")]
+        write_csv(THROUGHPUT, rows + new, head + [
+            f"Rows {', '.join(sorted(kinds))} re-measured alone: {MEASURE_COMMAND} --only {' '.join(only)}  "
+            f"({time.strftime('%Y-%m-%d')}, {os.uname().nodename}, {time.time() - started:.0f} s)"])
+        print(f"wrote {os.path.relpath(THROUGHPUT, ROOT)} ({', '.join(sorted(kinds))} re-measured)")
+        packings_made()
+        return
     if scenes_only:
         rows = [r for r in read_csv(THROUGHPUT) if r["kind"] in ("compression", "packing")]
         with open(THROUGHPUT) as f:
