@@ -45,7 +45,8 @@ MODEL_WHY = {
 CALVING_3D_WHY = {
     "calving": "3-D GenGeo blocks 2 m deep (Appendix B) instead of one planar layer (coarser than the study's), the ice "
                "cohesion from the three design goals (tables/calving_cohesion.csv), receivers averaging the particles "
-               "within a stated radius, ice onsets a fraction of each receiver's peak after the first bond break",
+               "within a stated radius (the deep ones 2 m above the tank bottom), ice onsets a fraction of each "
+               "receiver's peak after the first bond break",
 }
 WHY = {"YADE model": MODEL_WHY, "planar calving": CALVING_3D_WHY}
 CAUSE = ("test", "uncertainty")  # today's columns that name the cause of a change when the model did not change

@@ -256,13 +256,15 @@ calving:
   sample_rate_hz: 200.0           # receivers: mean acceleration over each 5 ms interval
   receivers:
     radius_m: 1.5                 # a receiver: the mass-weighted mean over the particles within 1.5 m of its point (at release)
-    water:                        # x (m) and depth below the settled surface (m), Fig. 54 as described in the text
-      - {name: R1, x: -10.0, depth: 0.5}    # surface, below the falling block
-      - {name: R2, x: -22.5, depth: 0.5}    # surface, mid-tank
-      - {name: R3, x: -37.0, depth: 0.5}    # surface, far end
-      - {name: R4, x: -10.0, depth: 18.0}   # below the impact, near the bottom
-      - {name: R5, x: -22.5, depth: 18.0}   # near the bottom, mid-tank
-      - {name: R6, x: -37.0, depth: 18.0}   # bottom left corner
+    water:                        # x (m) and depth below the settled surface or height above the tank bottom (m), Fig. 54
+                                  # as described in the text; the deep ones from the bottom: the settled surface depends
+                                  # on the packing (the 3-D tank settles to y = -3.4 m), the bottom does not
+      - {name: R1, x: -10.0, depth: 0.5}          # surface, below the falling block
+      - {name: R2, x: -22.5, depth: 0.5}          # surface, mid-tank
+      - {name: R3, x: -37.0, depth: 0.5}          # surface, far end
+      - {name: R4, x: -10.0, above_bottom: 2.0}   # below the impact, near the bottom
+      - {name: R5, x: -22.5, above_bottom: 2.0}   # near the bottom, mid-tank
+      - {name: R6, x: -37.0, above_bottom: 2.0}   # bottom left corner
     ice:                          # x (m) and height above the ledge (m): increasing distance from the fracture at x = -5
       - {name: R1, x: -3.0, height: 5.0}
       - {name: R2, x: 3.0, height: 5.0}

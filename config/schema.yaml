@@ -351,11 +351,12 @@ properties:
             items:
               type: object
               additionalProperties: false
-              required: [name, x, depth]
+              required: [name, x]  # and one of depth, above_bottom (plan/checks.py calving_problems)
               properties:
                 name: {type: string}
                 x: {type: number, minimum: -1000, maximum: 1000}
                 depth: {type: number, minimum: 0, maximum: 1000, description: below the settled surface (m)}
+                above_bottom: {type: number, exclusiveMinimum: 0, maximum: 1000, description: above the tank bottom (m)}
           ice:
             type: array
             minItems: 1

@@ -48,9 +48,9 @@ calving:                          # only what differs from config.yaml: the scen
       - {name: R1, x: -2.0, depth: 0.1}
       - {name: R2, x: -4.5, depth: 0.1}
       - {name: R3, x: -7.4, depth: 0.1}
-      - {name: R4, x: -2.0, depth: 3.6}
-      - {name: R5, x: -4.5, depth: 3.6}
-      - {name: R6, x: -7.4, depth: 3.6}
+      - {name: R4, x: -2.0, above_bottom: 0.4}
+      - {name: R5, x: -4.5, above_bottom: 0.4}
+      - {name: R6, x: -7.4, above_bottom: 0.4}
     ice:
       - {name: R1, x: -0.6, height: 1.0}
       - {name: R2, x: 0.6, height: 1.0}

@@ -65,6 +65,7 @@ import numpy as np  # noqa: E402
 from esys_dem import (BondList, Record, beam_material, beam_network_time_step, brittle_beam_groups,  # noqa: E402
                       eq21_bound, gengeo_scene, log, provenance, pwave_bound, run_attributes, run_guarded,
                       scene_arguments, tightest_bound, write_geo)
+from calving_scene import receiver_target, speed_cap, stop_reason  # noqa: E402  (yade_scripts/, plain Python, on esys_dem's path)
 
 ICE_TAG, WATER_TAG = 100, 200  # Appendix B's particle tags
 SERIES = ["step", "time", "bonds_intact", "bonds_broken", "block_x", "block_y", "block_vx", "block_vy", "block_ay",
@@ -137,6 +138,11 @@ def main(session):
     ledge_y, surface_y, tip_x, ly, lz = lv["ledge_y"], lv["surface_y"], lv["tip_x"], lv["ly"], lv["lz"]
     if water_p["young_Pa"] != ice_p["young_Pa"]:
         raise SystemExit("ESyS's FrictionPrms takes one youngsModulus: ice.young_Pa and water.young_Pa must be equal")
+    try:  # the receivers' points, refused before anything runs if one lies outside the water
+        targets = {(medium, rec["name"]): receiver_target(rec, medium, surface_y, bottom_y, ledge_y, 0.5 * lz)
+                   for medium in ("water", "ice") for rec in p["receivers"][medium]}
+    except ValueError as refusal:
+        raise SystemExit(str(refusal))
     n_ice, n_water = len(ice["radii"]), len(water["radii"])
     pos = np.vstack([ice["pos"], water["pos"]])
     radii = np.concatenate([ice["radii"], water["radii"]])
@@ -268,10 +274,9 @@ def main(session):
     overhang = is_ice & (release_x[:, 0] < edge_x / L)
     radius = p["receivers"]["radius_m"] / L
     defs = []
-    for medium, candidates, origin_y, level in (("water", ~is_ice, surface_y, "depth"),
-                                                ("ice", main, ledge_y, "height")):
+    for medium, candidates in (("water", ~is_ice), ("ice", main)):
         for rec in p["receivers"][medium]:
-            target = np.array([rec["x"], origin_y + (-rec[level] if medium == "water" else rec[level]), 0.5 * lz]) / L
+            target = np.array(targets[medium, rec["name"]]) / L
             d = np.linalg.norm(release_x - target, axis=1)
             d[~candidates] = np.inf
             members = np.flatnonzero(d <= radius)
@@ -327,7 +332,7 @@ def main(session):
         return None if not len(hit) else tuple(x_[f[hit[0, 0]], :2] * L)
 
     rows = []
-    v_cap = p["speed_cap_factor"] * math.sqrt(2 * p["gravity"] * (p["height_m"] + ly))
+    v_cap = speed_cap(p, p["gravity"], ly)
 
     def sample(step):
         x_, v_, _, m_ = particles()
@@ -377,18 +382,7 @@ def main(session):
         return row
 
     def stop(row):
-        if not all(math.isfinite(row[k]) for k in ("block_x", "block_y", "vmax") + tuple(receiver_columns)):
-            return "unstable: NaN in the record"
-        if row["vmax"] > v_cap:
-            return (f"unstable: particle speed {row['vmax']:.3e} m/s above {p['speed_cap_factor']} x the free-fall "
-                    f"speed from the top of the ice ({v_cap / p['speed_cap_factor']:.3e} m/s)")
-        if not math.isnan(events["t_impact"]) and row["time"] >= events["t_impact"] + p["after_impact_s"]:
-            return f"end: {p['after_impact_s']} s after impact"
-        if math.isnan(events["t_detach"]) and math.isnan(events["t_impact"]) and row["time"] >= p["detach_timeout_s"]:
-            return f"no break-off: overhang still attached and above the water after {p['detach_timeout_s']} s"
-        if row["time"] >= p["max_time_s"]:
-            return f"time cap {p['max_time_s']} s"
-        return None
+        return stop_reason(row, ("block_x", "block_y", "vmax") + tuple(receiver_columns), events, p, v_cap)
 
     log(f"ESyS calving {p['scenario']}: {n_ice} ice ({int(overhang.sum())} overhang) + {n_water} water particles, "
         f"{bonds_initial} bonds, {ice['rattlers']} ice rattlers removed, dt={dt:.3e} s ({timestep['dt_limited_by']}), "

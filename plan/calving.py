@@ -7,7 +7,7 @@ from plan.packings import packing_id
 NAME = "calving"
 PREFIX = "calving"
 SCRIPT = "yade_scripts/calving.py"
-SCRIPTS = ["yade_scripts/calving.py", "yade_scripts/calving_receivers.py"]
+SCRIPTS = ["yade_scripts/calving.py", "yade_scripts/calving_receivers.py", "yade_scripts/calving_scene.py"]
 SETTLE_SCRIPT = "yade_scripts/calving_settle.py"
 RUN_KEYS = (
     "geometry", "gravity", "ice", "water", "wall_young_Pa", "damping", "dt_fraction", "allow_dt_above_bound",

@@ -366,7 +366,22 @@ def calving_problems(config):
     if ice["dims"][0] < need:
         return [f"config key 'packings.{names['ice_packing']}.dims': the ice block is {ice['dims'][0]} m long; "
                 f"main body + longest overhang need {need} m"]
-    return []
+    return receiver_level_problems(section["receivers"]["water"], water["dims"][1])
+
+
+def receiver_level_problems(receivers, water_height):
+    """Each water receiver stands at one level, depth below the settled surface or above_bottom above the tank
+    bottom, inside the water block (the scene refuses a point outside the settled water: yade_scripts/calving_scene.py)."""
+    problems = []
+    for k, rec in enumerate(receivers):
+        levels = [key for key in ("depth", "above_bottom") if key in rec]
+        if len(levels) != 1:
+            problems.append(f"config key 'calving.receivers.water.{k}': give exactly one of depth (below the settled "
+                            f"surface) and above_bottom (above the tank bottom), got {levels or 'neither'}")
+        elif rec[levels[0]] >= water_height:
+            problems.append(f"config key 'calving.receivers.water.{k}.{levels[0]}': {rec[levels[0]]} is outside the "
+                            f"allowed range [0, {water_height}) (the water block is {water_height} m high)")
+    return problems
 
 
 def engine_problems(config):

@@ -14,7 +14,8 @@ SEED_MARK = "@s"
 
 # What the ESyS scenes import besides their own folder: plain-Python modules of yade_scripts/ and packing/.
 SHARED_MODULES = ("yade_scripts/bounds.py", "yade_scripts/dem/records.py", "yade_scripts/dem/stops.py",
-                  "yade_scripts/dem/packing_input.py", "yade_scripts/dem/provenance.py", "packing/gengeo_packing.py")
+                  "yade_scripts/dem/packing_input.py", "yade_scripts/dem/provenance.py", "packing/gengeo_packing.py",
+                  "yade_scripts/calving_scene.py")
 
 
 def section(config):

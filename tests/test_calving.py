@@ -1,6 +1,6 @@
 """Glacier calving (study Chapter 5): the receivers' free-fall check, the study-unit map, the config
-checks and the smoke scene (config/smoke.yaml: the default scene scaled by 1/5, one scenario, about
-200 ice and 310 water particles) run by Snakemake with the real YADE into a temporary results directory.
+checks and the smoke scene (config/smoke.yaml: the default scene scaled by 1/5, one scenario, GenGeo 3-D blocks of
+342 ice and 374 water spheres) run by Snakemake with the real YADE into a temporary results directory.
 """
 import math
 import os
@@ -13,10 +13,11 @@ import pytest
 from conftest import ROOT, default_config, run_yade_json
 
 sys.path.insert(0, ROOT)
-from analysis import calving  # noqa: E402
+from analysis import calving, calving_tables  # noqa: E402
 from plan.checks import ConfigError, validate_config  # noqa: E402
 from analysis.records import read_record  # noqa: E402
 from analysis.tables import is_verdict  # noqa: E402
+from yade_scripts.calving_scene import receiver_target, stop_reason  # noqa: E402
 
 TARGETS = ["tables/calving_receivers.csv", "tables/calving_receivers.md", "tables/calving_impact.csv",
            "tables/calving_claims.csv"]
@@ -81,12 +82,53 @@ def test_config_checks_name_the_key():
     with pytest.raises(ConfigError, match=r"'calving.receivers.water.0.depth': -1.0 is outside the allowed range"):
         validate_config(config)
     config = merged_config()
+    config["calving"]["receivers"]["water"][3]["depth"] = 18.0  # R4 with both levels
+    with pytest.raises(ConfigError, match=r"'calving.receivers.water.3': give exactly one of depth .* and above_bottom"):
+        validate_config(config)
+    config = merged_config()
+    config["calving"]["receivers"]["water"][3]["above_bottom"] = 20.0
+    with pytest.raises(ConfigError, match=r"'calving.receivers.water.3.above_bottom': 20.0 is outside the allowed "
+                                          r"range \[0, 20.0\) \(the water block is 20.0 m high\)"):
+        validate_config(config)
+    config = merged_config()
     del config["calving"]["after_impact_s"]
     with pytest.raises(ConfigError, match=r"'calving.after_impact_s' is missing"):
         validate_config(config)
     with pytest.raises(ConfigError, match=r"config key 'calving': Additional properties are not allowed "
                                           r"\('sample_every' was unexpected\)"):
         validate_config(merged_config(sample_every=10))
+
+
+def test_deep_receiver_stands_in_the_water_whatever_its_surface():
+    """A deep receiver given by its depth below the surface ends up under the bottom of a tank that settled low (the
+    3-D tank settles to y = -3.4 m): the scene refuses it, naming the entry; from the bottom it stands in the water."""
+    deep = {"name": "R4", "x": -10.0, "depth": 18.0}
+    with pytest.raises(ValueError, match=r"calving.receivers.water R4: depth 18.0 m puts its point at y = -21.40 m, "
+                                         r"outside the settled water .*allowed: depth in \[0, 16.60\) m"):
+        receiver_target(deep, "water", surface_y=-3.4, bottom_y=-20.0, ledge_y=1.6, z=1.0)
+    assert receiver_target(deep, "water", surface_y=0.0, bottom_y=-20.0, ledge_y=5.0, z=1.0) == (-10.0, -18.0, 1.0)
+    from_bottom = {"name": "R4", "x": -10.0, "above_bottom": 2.0}
+    for surface_y in (-3.4, 0.0):
+        assert receiver_target(from_bottom, "water", surface_y, -20.0, surface_y + 5.0, 1.0) == (-10.0, -18.0, 1.0)
+    assert receiver_target({"name": "R1", "x": -3.0, "height": 5.0}, "ice", -3.4, -20.0, 1.6, 1.0) == (-3.0, 6.6, 1.0)
+    # the default config's deep receivers are given from the bottom
+    assert all("above_bottom" in r for r in merged_config()["calving"]["receivers"]["water"] if r["name"] in calving_tables.DEEP)
+
+
+def test_stop_rule_both_engines_share():
+    """The stop rule of both engines' scenes (yade_scripts/calving_scene.py): each reason fires at its own condition."""
+    p = {"speed_cap_factor": 3.0, "after_impact_s": 3.0, "detach_timeout_s": 2.0, "max_time_s": 10.0}
+    nan = float("nan")
+    before = {"t_detach": nan, "t_impact": nan}
+    after = {"t_detach": 0.3, "t_impact": 1.0}
+    keys = ("time", "vmax")
+    assert stop_reason({"time": 1.0, "vmax": 5.0}, keys, before, p, v_cap=30.0) is None
+    assert stop_reason({"time": 1.0, "vmax": nan}, keys, before, p, 30.0) == "unstable: NaN in the record"
+    assert stop_reason({"time": 1.0, "vmax": 31.0}, keys, before, p, 30.0).startswith("unstable: particle speed")
+    assert stop_reason({"time": 2.0, "vmax": 5.0}, keys, before, p, 30.0).startswith("no break-off")
+    assert stop_reason({"time": 3.9, "vmax": 5.0}, keys, after, p, 30.0) is None
+    assert stop_reason({"time": 4.0, "vmax": 5.0}, keys, after, p, 30.0) == "end: 3.0 s after impact"
+    assert stop_reason({"time": 10.0, "vmax": 5.0}, keys, {"t_detach": 0.3, "t_impact": nan}, p, 30.0) == "time cap 10.0 s"
 
 
 @pytest.fixture(scope="module")

@@ -46,6 +46,7 @@ from dem.provenance import provenance  # noqa: E402
 from dem.records import Record  # noqa: E402
 from dem.run_loop import advance, install_signal_handlers, run_until  # noqa: E402
 from dem.time_step import apply_network_bound, choose_time_step, describe_time_step  # noqa: E402
+from calving_scene import receiver_target, speed_cap, stop_reason  # noqa: E402
 from calving_receivers import Receivers, nearest, within  # noqa: E402
 
 args, p = parse_args(extra=["ice", "water"])
@@ -169,11 +170,14 @@ sample_steps = max(1, int(round(1.0 / (p["sample_rate_hz"] * O.dt))))
 interval = sample_steps * O.dt
 receiver_radius = p["receivers"]["radius_m"]
 names, defs = [], []
-for medium, candidates, origin_y, level in (("water", water_ids, surface_y, "depth"), ("ice", main_ids, ledge_y, "height")):
+for medium, candidates in (("water", water_ids), ("ice", main_ids)):
     for rec in p["receivers"][medium]:
+        try:
+            target = receiver_target(rec, medium, surface_y, bottom_y, ledge_y, 0.5 * lz)
+        except ValueError as refusal:
+            raise SystemExit(str(refusal))
         names.append(f"{medium}_{rec['name']}")
-        defs.append({"name": rec["name"], "medium": medium, "candidates": candidates,
-                     "target": (rec["x"], origin_y + (-rec[level] if medium == "water" else rec[level]), 0.5 * lz)})
+        defs.append({"name": rec["name"], "medium": medium, "candidates": candidates, "target": target})
 
 # --- preload: everything at rest under gravity, the overhang on its temporary support, damped -------------
 newton = [e for e in O.engines if isinstance(e, NewtonIntegrator)][0]
@@ -327,22 +331,11 @@ def sample():
             "detached": events["detached_fraction"]}
 
 
-v_cap = p["speed_cap_factor"] * math.sqrt(2 * gravity * (p["height_m"] + ly))
+v_cap = speed_cap(p, gravity, ly)
 
 
 def stop_check(s):
-    if not all(math.isfinite(v) for v in s.values()):
-        return "unstable: NaN in the record"
-    if s["vmax"] > v_cap:
-        return (f"unstable: particle speed {s['vmax']:.3e} m/s above {p['speed_cap_factor']} x the free-fall "
-                f"speed from the top of the ice ({v_cap / p['speed_cap_factor']:.3e} m/s)")
-    if not math.isnan(events["t_impact"]) and s["time"] >= events["t_impact"] + p["after_impact_s"]:
-        return f"end: {p['after_impact_s']} s after impact"
-    if math.isnan(events["t_detach"]) and math.isnan(events["t_impact"]) and s["time"] >= p["detach_timeout_s"]:
-        return f"no break-off: overhang still attached and above the water after {p['detach_timeout_s']} s"
-    if s["time"] >= p["max_time_s"]:
-        return f"time cap {p['max_time_s']} s"
-    return None
+    return stop_reason(s, s.keys(), events, p, v_cap)
 
 
 log(f"calving h={p['height_m']} m overhang={p['overhang_m']} m: {len(ice_ids)} ice + {len(water_ids)} water "
