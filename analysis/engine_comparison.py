@@ -413,7 +413,7 @@ def markdown(table):
     seed_range = [f"{lo:.4g} - {hi:.4g} ({int(n)})" if np.isfinite(lo) else "" for lo, hi, n in
                   zip(table.esys_seed_min, table.esys_seed_max, table.esys_seeds.fillna(0))]
     frame = table.assign(case=table.packing + " " + table.set_id.astype(str), seed_range=seed_range,
-                         parity=table.parity.fillna("").map(short), verdict=table.verdict.map(short))
+                         parity=table.parity.astype(object).fillna("").map(short), verdict=table.verdict.map(short))
     frame = frame[["case", "quantity", "study", "esys", "seed_range", "yade", "esys_over_yade", "parity",
                    "verdict"]].rename(
         columns={"esys": "ESyS", "seed_range": "ESyS over seeds (n)", "yade": "YADE", "esys_over_yade": "ESyS/YADE",
