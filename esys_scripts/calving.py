@@ -41,7 +41,8 @@ preload.max_time_s. Release (t = 0 of the record): the support's interaction gro
 Receivers (as the YADE scene): for each receiver of params["receivers"] the particles (water, or main-body ice) whose
 centres lie within receivers.radius_m of its point at release (the nearest one if none); every sample (every
 round(1/(sample_rate_hz dt)) steps) the group's mean acceleration over the interval just ended, (P(t) - P(t-T))/(M T),
-P the momentum from getParticleList's velocities and masses, and its mass centre. Stops as the YADE scene:
+P the momentum from getParticleList's velocities and masses, and its mass centre. The receivers' points and the
+stop rule are the YADE scene's own code (yade_scripts/calving_scene.py): a run stops
 after_impact_s after the falling ice first touches water, no break-off by detach_timeout_s, max_time_s, or a
 particle faster than speed_cap_factor x the free-fall speed (unstable).
 
