@@ -129,8 +129,11 @@ def test_smoke_prediction_against_the_smoke_run(tmp_path):
     """The estimate of the smoke study (before any run: packings counted, not read) against its real jobs'
     CPU seconds (a smoke run of its own, 2 jobs at a time). Stated factor: each simulating job within 3 x,
     their total within 1.6 x (analysis/cost/estimate_check.yaml checks the 30 % target one job at a time).
-    The cost model's throughput (analysis/cost/data/throughput.csv) was measured on YADE's own model, so the smoke
-    run here is engine_model yade; ESyS's model costs more per step and takes fewer steps to failure
+    Two jobs at a time share the machine, and a job of a few seconds is mostly YADE's start-up: the same 2,430-step
+    Brazilian job took 2.98 s in one `make test` and 4.82 s in the next. Noise only adds time, so a job outside the
+    factor is timed again alone (as the check does), at most twice, and its shortest time counts. The cost model's
+    throughput (analysis/cost/data/throughput.csv) was measured on YADE's own model, so the smoke run here is
+    engine_model yade; ESyS's model costs more per step and takes fewer steps to failure
     (analysis/cost/bench_moment_rule.py; README, "The study's model in YADE")."""
     results = tmp_path / "results"
     cfg = tmp_path / "case.yaml"
@@ -142,7 +145,14 @@ def test_smoke_prediction_against_the_smoke_run(tmp_path):
     for job in estimate.planned_jobs(configfiles, forceall=True):
         if scene_of(job) in (None, "packing_gengeo", "packing_grown"):
             continue  # packings take a second or two here: noise
-        pairs.append((job["rule"], job["wildcards"], model.job(job)["cpu_s"], measured(job)["cpu_s"]))
+        predicted, real = model.job(job)["cpu_s"], measured(job)["cpu_s"]
+        for _ in range(2):  # at most two more timings, alone
+            if 1 / 3 < predicted / real < 3:
+                break
+            snakemake("--profile", "profiles/default", "--cores", "1", "--force", job["output"].split(", ")[0],
+                      "--configfile", *configfiles)
+            real = min(real, measured(job)["cpu_s"])
+        pairs.append((job["rule"], job["wildcards"], predicted, real))
     assert len(pairs) >= 8, pairs
     report = json.dumps(pairs, indent=0)
     for rule, wildcards, predicted, real in pairs:
