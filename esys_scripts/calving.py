@@ -66,7 +66,7 @@ import numpy as np  # noqa: E402
 from esys_dem import (BondList, Record, beam_material, beam_network_time_step, brittle_beam_groups,  # noqa: E402
                       eq21_bound, gengeo_scene, log, provenance, pwave_bound, run_attributes, run_guarded,
                       scene_arguments, tightest_bound, write_geo)
-from calving_scene import receiver_target, speed_cap, stop_reason  # noqa: E402  (yade_scripts/, plain Python, on esys_dem's path)
+from calving_scene import cluster_roots, receiver_target, speed_cap, stop_reason  # noqa: E402  (yade_scripts/, plain Python, on esys_dem's path)
 
 ICE_TAG, WATER_TAG = 100, 200  # Appendix B's particle tags
 SERIES = ["step", "time", "bonds_intact", "bonds_broken", "block_x", "block_y", "block_vx", "block_vy", "block_ay",
@@ -75,19 +75,8 @@ NOT_GIVEN = []  # every series of the YADE record has an ESyS source (module doc
 
 
 def components(nodes, pairs):
-    """Union-find over `pairs` (row pairs): the root row of every node row."""
-    parent = np.arange(nodes)
-
-    def find(a):
-        while parent[a] != a:
-            parent[a] = parent[parent[a]]
-            a = parent[a]
-        return a
-    for a, b in pairs:
-        ra, rb = find(a), find(b)
-        if ra != rb:
-            parent[ra] = rb
-    return np.array([find(a) for a in range(nodes)])
+    """The root row of every ice row over the intact bonds `pairs` (row pairs; the YADE scene's union-find)."""
+    return np.array(cluster_roots(range(nodes), pairs))
 
 
 def quad(a, b, c, d):

@@ -46,7 +46,7 @@ from dem.provenance import provenance  # noqa: E402
 from dem.records import Record  # noqa: E402
 from dem.run_loop import advance, install_signal_handlers, run_until  # noqa: E402
 from dem.time_step import apply_network_bound, choose_time_step, describe_time_step  # noqa: E402
-from calving_scene import receiver_target, speed_cap, stop_reason  # noqa: E402
+from calving_scene import cluster_roots, receiver_target, speed_cap, stop_reason  # noqa: E402
 from calving_receivers import Receivers, nearest, within  # noqa: E402
 
 args, p = parse_args(extra=["ice", "water"])
@@ -219,20 +219,9 @@ overhang_mass = sum(mass[i] for i in overhang_ids)
 
 
 def components():
-    """Union-find over intact bonds: a dict body id -> root id."""
-    parent = {i: i for i in ice_ids}
-
-    def find(a):
-        while parent[a] != a:
-            parent[a] = parent[parent[a]]
-            a = parent[a]
-        return a
-    for phys_owner, (a, b) in zip(bonds, bond_pairs):
-        if not phys_owner.cohesionBroken:
-            ra, rb = find(a), find(b)
-            if ra != rb:
-                parent[ra] = rb
-    return {i: find(i) for i in ice_ids}
+    """The ice's clusters over the intact bonds: a dict body id -> root id."""
+    intact = (pair for phys_owner, pair in zip(bonds, bond_pairs) if not phys_owner.cohesionBroken)
+    return dict(zip(ice_ids, cluster_roots(ice_ids, intact)))
 
 
 main_margin = [i for i, c in zip(ice_ids, ice_c) if c[0] >= edge_x + margin]

@@ -33,25 +33,22 @@ class Receivers:
         self.previous = [self._momentum(k) for k in range(len(self.groups))]
         self.previous_single = [tuple(O.bodies[i].state.vel) for i in self.singles]  # copies, not live views
 
-    def _momentum(self, k):
-        p = [0.0, 0.0, 0.0]
+    def _mass_weighted_sum(self, k, quantity):
+        """Sum of mass x `quantity` ("vel": the momentum; "pos": the mass moment) over receiver k's particles."""
+        total = [0.0, 0.0, 0.0]
         for i in self.groups[k]:
             s = O.bodies[i].state
-            m, v = s.mass, s.vel
-            p[0] += m * v[0]
-            p[1] += m * v[1]
-            p[2] += m * v[2]
-        return p
+            m, q = s.mass, getattr(s, quantity)
+            total[0] += m * q[0]
+            total[1] += m * q[1]
+            total[2] += m * q[2]
+        return total
+
+    def _momentum(self, k):
+        return self._mass_weighted_sum(k, "vel")
 
     def centre(self, k):
-        c = [0.0, 0.0, 0.0]
-        for i in self.groups[k]:
-            s = O.bodies[i].state
-            m, x = s.mass, s.pos
-            c[0] += m * x[0]
-            c[1] += m * x[1]
-            c[2] += m * x[2]
-        return [q / self.mass[k] for q in c]
+        return [q / self.mass[k] for q in self._mass_weighted_sum(k, "pos")]
 
     def columns(self):
         """Record columns: for each receiver ax, ay, az (m/s2) and the group's mass centre x, y, z (m)."""

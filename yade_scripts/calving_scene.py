@@ -1,5 +1,6 @@
-"""The calving scene's rules that do not depend on the engine: where its receivers stand and when a run stops (plain
-Python, imported by the YADE scene yade_scripts/calving.py and ESyS-Particle's esys_scripts/calving.py).
+"""The calving scene's rules that do not depend on the engine: where its receivers stand, which ice is bonded together
+and when a run stops (plain Python, imported by the YADE scene yade_scripts/calving.py and ESyS-Particle's
+esys_scripts/calving.py).
 
 A water receiver is placed either `depth` below the settled surface (the surface receivers) or `above_bottom` above
 the tank bottom (the deep ones): the settled surface depends on the water packing (the 3-D tank of 0.4-0.8 m spheres
@@ -44,3 +45,20 @@ def stop_reason(sample, finite_keys, events, p, v_cap):
     if sample["time"] >= p["max_time_s"]:
         return f"time cap {p['max_time_s']} s"
     return None
+
+
+def cluster_roots(nodes, pairs):
+    """Union-find over the intact bonds `pairs` (node pairs): the root of each of `nodes`, in their order; two nodes
+    share a root when a path of bonds links them (the main body, the falling fragments)."""
+    parent = {n: n for n in nodes}
+
+    def find(a):
+        while parent[a] != a:
+            parent[a] = parent[parent[a]]
+            a = parent[a]
+        return a
+    for a, b in pairs:
+        ra, rb = find(a), find(b)
+        if ra != rb:
+            parent[ra] = rb
+    return [find(n) for n in nodes]
