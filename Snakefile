@@ -22,6 +22,7 @@ include: "rules/calving.smk"
 include: "rules/brazilian.smk"
 include: "rules/stretching.smk"
 include: "rules/uncertainty.smk"
+include: "rules/claims.smk"
 include: "rules/ladder.smk"
 include: "rules/audit.smk"
 include: "rules/stability.smk"
@@ -36,6 +37,7 @@ rule all:
     default_target: True
     input:
         study_targets(config),
+        claims.outputs(config),  # every verdict in one table; what would decide the undecided ones
         audit.outputs(config),  # the study's settings against its stability bound (no YADE)
         stability.outputs(config),  # the stability sweep (docs/stability.md; about 6 minutes on one core)
 
@@ -45,6 +47,7 @@ rule study:
     # parameter sets and materials (README "Your own material", config/examples/own_material.yaml).
     input:
         study_targets(config),
+        claims.outputs(config),
 
 
 rule calibrate:
@@ -59,5 +62,6 @@ rule tables:
     # target the rule files define no rule that packs or simulates (TABLES_ONLY, rules/common.smk).
     input:
         study_targets(config),
+        claims.outputs(config),
         audit.outputs(config),
         stability.outputs(config),

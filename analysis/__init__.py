@@ -7,6 +7,8 @@ Per scene, one module that reads its records (definitions, fits) and one that ma
     stretching, stretching_tables   stretching: macro E, strength, crack types (Tables 10-12)
     calving, calving_tables      calving: receivers, impact, onsets (Tables 14-15)
     tables                       the CSV and Markdown writers every table goes through
+    claims/                      the claims: one record (Claim, Decision), one module per scene with a function per
+                                 claim, the summary of every verdict, what would decide the undecided ones (docs/claims.md)
     claim_stats                  the tests behind the verdicts (curvature, exponent, slope, band), with their power
     uncertainty                  the seed scatter every verdict carries (SeedScatter) and its table
 Across scenes:

@@ -3,11 +3,13 @@
     python -m analysis.brazilian_tables --records results/runs/brazilian/*.h5 \
         --tables results/tables --figures results/figures [--scatter results/tables/seed_scatter.csv]
 
-Writes brazilian_scaling.{csv,md} (one row per Rmin), brazilian_claims.csv and the figures
-brazilian_load_displacement.png (Fig. 19), brazilian_broken_bonds.png (Fig. 20),
-brazilian_energies.png (Fig. 21), brazilian_gamma.png (Fig. 22), brazilian_scaling.png (Fig. 23)
-and brazilian_broken_disc.png (Fig. 17). Unstable runs are listed but never enter a fit or a claim.
+Writes brazilian_scaling.{csv,md} (one row per Rmin), brazilian_claims.{csv,md} (analysis/claims/brazilian.py;
+--tier NAME=CSV adds a further tier's verdicts) and the figures brazilian_load_displacement.png (Fig. 19),
+brazilian_broken_bonds.png (Fig. 20), brazilian_energies.png (Fig. 21), brazilian_gamma.png (Fig. 22),
+brazilian_scaling.png (Fig. 23) and brazilian_broken_disc.png (Fig. 17). Unstable runs are listed but never enter a
+fit or a claim.
 """
+import dataclasses
 import os
 
 import matplotlib
@@ -19,12 +21,14 @@ import pandas as pd  # noqa: E402
 from matplotlib.collections import EllipseCollection  # noqa: E402
 
 from analysis import brazilian  # noqa: E402
+from analysis.claims import brazilian as brazilian_claims, record  # noqa: E402
 from analysis.uncertainty import SeedScatter  # noqa: E402
-from analysis.tables import claims_frame, save_figure, table_parser, write_table  # noqa: E402
+from analysis.tables import save_figure, table_parser, tiers, write_table  # noqa: E402
 
 FIGURES = {"load": "brazilian_load_displacement.png", "bonds": "brazilian_broken_bonds.png",
            "energies": "brazilian_energies.png", "gamma": "brazilian_gamma.png",
            "scaling": "brazilian_scaling.png", "disc": "brazilian_broken_disc.png"}
+TITLE = "Brazilian disc test: the study's claims (Section 4.3.3)"
 MM = 1e3
 
 SCALING_COLUMNS = [
@@ -167,12 +171,11 @@ def main():
     table = pd.DataFrame([{k: r[k] for k in SCALING_COLUMNS} for r in rows])
     write_table(table, os.path.join(a.tables, "brazilian_scaling.csv"), os.path.join(a.tables, "brazilian_scaling.md"))
     figures = {k: os.path.join(a.figures, v) for k, v in FIGURES.items()}
-    claims = claims_frame(brazilian.claims(rows, {k: os.path.basename(v) for k, v in figures.items()},
-                                             scatter=scatter))
+    claims = brazilian_claims.claims(rows, {k: os.path.basename(v) for k, v in figures.items()}, scatter=scatter)
     resolution = ladder_text(a.ladder)
-    if resolution:
-        claims["uncertainty"] = claims["uncertainty"].astype(str) + "; " + resolution
-    write_table(claims, os.path.join(a.tables, "brazilian_claims.csv"))
+    if resolution:  # said at the end of every claim's note (it is not in the bands)
+        claims = [dataclasses.replace(c, note=f"{c.note}; {resolution}") for c in claims]
+    claims_table = record.write(claims, os.path.join(a.tables, "brazilian_claims.csv"), TITLE, tiers=tiers(a.tier))
     ok = [r for r in rows if r["status"] == "ok"]
     plot_series(ok, "load", "load P on the upper plate (kN)", figures["load"], 1e-3, "load vs displacement (Fig. 19)")
     plot_series(ok, "bonds_broken", "broken bonds", figures["bonds"], 1.0, "broken bonds vs displacement (Fig. 20)")
@@ -184,7 +187,7 @@ def main():
     for r in rows:
         print(f"{r['run_id']}: {r['particles']} particles, Pmax {r['Pmax_N']:.4g} N, d_c {r['d_c_m']:.4g} m, "
               f"wall {r['wall_seconds']:.1f} s, {r['status']}")
-    print(claims[["claim", "verdict"]].to_string(index=False))
+    print(claims_table[["id", "verdict"]].to_string(index=False))
 
 
 if __name__ == "__main__":

@@ -4,7 +4,7 @@
         --out results/tables/calving_cohesion.csv [--md results/tables/calving_cohesion.md]
 
 One row per record (scenario x cohesion, rule calving_cohesion_run): the goals as the calving claims judge them
-(analysis/calving_tables.py, whose thresholds are imported here), with band zero (one seed, no scatter):
+(analysis/claims/calving.py, whose thresholds are imported here), with band zero (one seed, no scatter):
   1. the overhang breaks off under its own weight: record attribute `detached`;
   2. the main body does not collapse: main_body_kept_fraction >= KEPT_FRACTION;
   3. the block breaks into pieces on hitting the water: at least two falling fragments of >= 3 particles, or the
@@ -22,7 +22,7 @@ import os
 
 import pandas as pd
 
-from analysis.calving_tables import KEPT_FRACTION, MIN_PIECES, PIECE_SHARE, breaks_into_pieces
+from analysis.claims.calving import KEPT_FRACTION, MIN_PIECES, PIECE_SHARE, breaks_into_pieces
 from analysis.records import read_record
 from analysis.tables import write_table
 
@@ -143,7 +143,7 @@ def chosen_cohesion(path):
 def markdown(frame, choice):
     runs = frame[frame.row == "run"][RUN_COLUMNS[1:]]
     lines = ["# Ice cohesion from the three design goals (Section 5.2)", "",
-             f"Goals (analysis/calving_tables.py): 1 detached; 2 main body kept >= {KEPT_FRACTION:g}; 3 at least "
+             f"Goals (analysis/claims/calving.py): 1 detached; 2 main body kept >= {KEPT_FRACTION:g}; 3 at least "
              f"{MIN_PIECES} falling fragments of >= 3 particles or the largest below {PIECE_SHARE:g} of the fallen "
              "particles. A run whose status is not 'ok' never meets all three.", "",
              runs.to_markdown(index=False, floatfmt=".4g"), "", "## Choice", ""]

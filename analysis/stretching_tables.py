@@ -2,12 +2,13 @@
 
     python -m analysis.stretching_tables --records results/runs/stretching/*.h5 --reference reference \
         --tables results/tables --figures results/figures --analysis '{"young_fit": [0.3, 0.8], ...}'
-        [--scatter results/tables/seed_scatter.csv]
+        [--scatter results/tables/seed_scatter.csv] [--tier NAME=CSV ...]
 
 Writes stretching_k_to_young.{csv,md} (Table 10: macro E of the calibration pull beside the study's),
 stretching_strength.{csv,md} (Table 11: dynamic strength per model and velocity, with energies and the
 strains of their peaks), stretching_crack_types.{csv,md} (Table 12: crack type and crack clusters),
-stretching_claims.csv and the figures stretching_{k_to_young, stress_strain, kinetic_energy,
+stretching_claims.{csv,md} (the Section 4.4.3 claims: analysis/claims/stretching.py, which imports nothing from
+this module) and the figures stretching_{k_to_young, stress_strain, kinetic_energy,
 potential_energy, bonds, broken_bonds, max_energies, snapshots}.png. Unstable runs are listed (status)
 but never enter a fit or a claim.
 
@@ -25,9 +26,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from analysis import claim_stats, stretching  # noqa: E402
+from analysis import stretching  # noqa: E402
+from analysis.claims import record  # noqa: E402
+from analysis.claims import stretching as stretching_claims  # noqa: E402
 from analysis.records import read_record  # noqa: E402
-from analysis.tables import claims_frame, save_figure, table_parser, write_table  # noqa: E402
+from analysis.tables import save_figure, table_parser, tiers, write_table  # noqa: E402
 from analysis.uncertainty import SeedScatter  # noqa: E402
 
 MPA = 1e-6
@@ -158,342 +161,6 @@ def crack_table(runs, study_types):
             "fragments_ge10": row["fragments_ge10"], "status": row["status"],
         })
     return pd.DataFrame(rows)
-
-
-# ---------------------------------------------------------------------------------------------------
-# Claims
-#
-# Every claim's test tells the claim from a plausible alternative (analysis/claim_stats.py) and carries the seed
-# scatter of the numbers it reads (analysis/uncertainty.py, `--scatter`); the thresholds below are fixed before
-# any comparison. Without a seed-scatter table the intervals come from the fits' own residuals (wide with three
-# points) and the uncertainty column says so.
-
-SCENE = "stretching"
-WEAK_K_SLOPE = 0.25        # 'weakly dependent on k': log-log slope of strength vs normalK inside +-0.25
-STRONG_K_SLOPE = 0.5       # 'strong increase with k': slope >= 0.5 (10 x k gives >= 3.2 x strength)
-STRONG_EP_SLOPE = 0.5      # 'max Epot strongly dependent on k': log-log slope of max Epot vs normalK >= 0.5
-CONSTANT_SLOPE = 0.125     # 'about constant in velocity': log-log slope inside +-0.125 (5-50 mm/s: <= 1.33 x)
-CV_TOLERANCE = 0.2         # 'independent of velocity and k': coefficient of variation <= 0.2 + the seed scatter
-CV_PARTLY = 0.4            # ... partly: <= 0.4 + the seed scatter
-TYPE_I_GROUP_SHARE = 2 / 3  # type I marks a group: at least 2/3 of its runs type I ...
-TYPE_I_ALPHA = 0.05        # ... and the grouping beats shuffled labels (one-sided permutation p <= 0.05)
-PERMUTATIONS = 4999
-STUDY_RANGE = "models A-G, velocities 5, 10, 50 mm/s (Tables 11, 12)"
-
-
-def verdict(good, partly):
-    return "reproduced" if good else "partly reproduced" if partly else "not reproduced"
-
-
-def case_id(model, velocity_mm_s):
-    """The run id the seed-scatter table names a stretching case by: 'A_v5'."""
-    return f"{model}_v{velocity_mm_s:g}"
-
-
-def rel_sigmas(frame, quantity, scatter):
-    """Relative seed sd of `quantity` per row (its own case, else the pooled one); None without any."""
-    if scatter is None or not len(scatter):
-        return None
-    s = np.array([scatter.rel_sd(SCENE, quantity, case_id(m, v)) for m, v in zip(frame.model, frame.velocity_mm_s)])
-    return s if np.all(np.isfinite(s)) and len(s) else None
-
-
-def scatter_text(scatter, quantity):
-    if scatter is None or not len(scatter):
-        return "no seed scatter measured (snakemake uncertainty): intervals from the fit residuals only"
-    return scatter.text(SCENE, quantity)
-
-
-def band_verdict(slope, low, high):
-    """'Inside [low, high]' (reproduced) against 'outside' (not reproduced); undecided when the interval straddles
-    a bound."""
-    if not np.isfinite(slope.slope):
-        return "not testable here"
-    if low <= slope.lo and slope.hi <= high:
-        return "reproduced"
-    if slope.lo > high or slope.hi < low:
-        return "not reproduced"
-    return claim_stats.undecided(f"the slope's 95 % interval {slope.lo:.2f} to {slope.hi:.2f} straddles "
-                                 f"{low:g} or {high:g}")
-
-
-def at_least_verdict(slope, bound):
-    """'Slope >= bound' (reproduced) against 'slope < bound'; partly when it is provably positive but below."""
-    if not np.isfinite(slope.slope):
-        return "not testable here"
-    if slope.lo >= bound:
-        return "reproduced"
-    if slope.hi < bound:
-        return "partly reproduced" if slope.lo > 0 else "not reproduced"
-    return claim_stats.undecided(f"the slope's 95 % interval {slope.lo:.2f} to {slope.hi:.2f} holds {bound:g}")
-
-
-def combine(verdicts):
-    """One verdict over models: reproduced if all are, partly if some are, not reproduced if most are not, else
-    undecided."""
-    if not verdicts:
-        return "not testable here"
-    good = sum(v == "reproduced" for v in verdicts)
-    bad = sum(v == "not reproduced" for v in verdicts)
-    if good == len(verdicts):
-        return "reproduced"
-    if good:
-        return "partly reproduced"
-    if bad > len(verdicts) / 2:
-        return "not reproduced"
-    return claim_stats.undecided(f"{len(verdicts) - bad} of {len(verdicts)} models undecided")
-
-
-def log_pooled(frame, x, y, group, quantity, scatter):
-    """Pooled log-log slope of frame[y] against frame[x] within groups; sigma of log y = the relative seed sd."""
-    sel = frame[(frame[x] > 0) & (frame[y] > 0)]
-    sigma = rel_sigmas(sel, quantity, scatter)
-    return claim_stats.within_group_slope(np.log(sel[x]), np.log(sel[y]), sel[group], sigma), len(sel)
-
-
-def exponent_of(sel, column, quantity, scatter):
-    sel = sel[(sel[column] > 0)].sort_values("velocity_mm_s")
-    rel = rel_sigmas(sel, quantity, scatter)
-    sigma = None if rel is None else rel * sel[column].to_numpy()
-    return claim_stats.power_exponent(sel.velocity_mm_s, sel[column], sigma, offset=False)
-
-
-def type_i_test(frame, weakest, fastest):
-    """Share of type I inside the claimed group (weakest models or the fastest pull) and outside, and the
-    one-sided permutation p-value of the difference against shuffled group labels."""
-    values = (frame.crack_type == "I").to_numpy(float)
-    labels = (frame.model.isin(weakest) | (frame.velocity_mm_s == fastest)).to_numpy()
-    inside = values[labels].mean() if labels.any() else np.nan
-    outside = values[~labels].mean() if (~labels).any() else np.nan
-    if not (labels.any() and (~labels).any()):
-        return inside, outside, np.nan
-
-    def statistic(v, lab):
-        return v[lab].mean() - v[~lab].mean()
-    return inside, outside, claim_stats.permutation_pvalue(statistic, values, labels, n=PERMUTATIONS)
-
-
-def type_i_verdict(inside, outside, p):
-    if not np.isfinite(inside):
-        return "not testable here"
-    if inside < 0.5 or (np.isfinite(outside) and outside > 0.5):
-        return "not reproduced"
-    if inside >= TYPE_I_GROUP_SHARE and np.isfinite(p) and p <= TYPE_I_ALPHA:
-        return "reproduced"
-    return claim_stats.undecided(f"the grouping does not beat shuffled labels (p = {p:.2f})" if np.isfinite(p)
-                                 else "no run outside the group")
-
-
-def cv_verdict(cv, rel_sd):
-    """'Independent of velocity and k': the spread over the runs (cv) is not larger than the tolerance plus what the
-    seed scatter allows; undecided when the seed scatter alone exceeds the tolerance."""
-    if not np.isfinite(cv):
-        return "not testable here"
-    band = claim_stats.SEED_SD_FACTOR * rel_sd if np.isfinite(rel_sd) else 0.0
-    if cv <= CV_TOLERANCE + band:
-        if band >= CV_TOLERANCE:
-            return claim_stats.undecided(f"the seed scatter alone ({band:.2f}) exceeds the tolerance {CV_TOLERANCE:g}")
-        return "reproduced"
-    return "partly reproduced" if cv <= CV_PARTLY + band else "not reproduced"
-
-
-def ranges_text(frame):
-    if not len(frame):
-        return "no run at the study's velocities"
-    models = sorted(set(frame.model), key=lambda m: frame[frame.model == m].normalK.iloc[0])
-    speeds = sorted(set(frame.velocity_mm_s))
-    return (f"models {', '.join(models)} (normalK {frame.normalK.min():g}-{frame.normalK.max():g}), velocities "
-            + ", ".join(f"{v:g}" for v in speeds) + f" mm/s ({len(frame)} runs)")
-
-
-def study_frame(study_strength, models, speeds):
-    """Table 11 as rows (model, velocity_mm_s, strength_MPa, normalK) for the study's own test."""
-    rows = [{"model": m, "velocity_mm_s": float(v), "strength_MPa": float(study_strength.loc[int(v), m])}
-            for m in models for v in speeds if m in study_strength.columns and int(v) in study_strength.index]
-    return pd.DataFrame(rows, columns=["model", "velocity_mm_s", "strength_MPa"])
-
-
-def claims(strength, cracks, young, study_strength, study_types, scatter=None):
-    """The Section 4.4.3 claims. `scatter`: an analysis.uncertainty.SeedScatter (None or empty: no seed scatter)."""
-    ok = strength[strength.status == "ok"]
-    speeds = sorted(v for v in ok.velocity_mm_s.unique()
-                    if abs(v - round(v)) < 1e-9 and int(round(v)) in study_strength.index)
-    twins = set(ok.model[ok.study_twin]) if "study_twin" in ok else set(ok.model)
-    weak = [m for m in ("A", "B", "C") if m in twins]
-    stiff = [m for m in ("E", "F", "G") if m in twins]
-    no_speed = None if speeds else "not applicable (no pull at a velocity of the study's Table 11: 5, 10, 50 mm/s)"
-    not_applicable = ("not applicable (no model of the study's Table 10 with its normalK)" if not twins else
-                      "not applicable (no pull at a velocity of the study's Table 11: 5, 10, 50 mm/s)"
-                      if not speeds else None)
-    pulls = ok[ok.velocity_mm_s.isin(speeds)]
-    study_k = {m: float(ok[ok.model == m].normalK.iloc[0]) for m in twins}
-    rows = []
-
-    def row(claim, study, ours, uncertainty, range_ours, verdict_, test, note, range_study=STUDY_RANGE):
-        rows.append({"claim": claim, "study": study, "ours": ours, "uncertainty": uncertainty,
-                     "range_study": range_study, "range_ours": range_ours, "verdict": verdict_, "test": test,
-                     "note": note})
-
-    def with_k(frame):
-        return frame.assign(normalK=[study_k.get(m, np.nan) for m in frame.model])
-
-    # 1. strength weakly dependent on k for the weak models; alternative: a strong increase with k
-    sel = pulls[pulls.model.isin(weak)]
-    slope, n = log_pooled(sel, "normalK", "strength_MPa", "velocity_mm_s", "strength_Pa", scatter)
-    st_slope, _ = log_pooled(with_k(study_frame(study_strength, weak, speeds)), "normalK", "strength_MPa",
-                             "velocity_mm_s", "strength_Pa", None)
-    ratios = {v: sel[sel.velocity_mm_s == v].strength_MPa.max() / sel[sel.velocity_mm_s == v].strength_MPa.min()
-              for v in speeds if (sel.velocity_mm_s == v).sum() >= 2}
-    row("strength weakly dependent on k for weak models A-C (Table 11, Fig. 32-34)",
-        f"Table 11 A-C: pooled log-log slope of strength vs normalK {st_slope.slope:.3f}; max/min "
-        + ", ".join(f"{v:g} mm/s {study_strength.loc[int(v), weak].max() / study_strength.loc[int(v), weak].min():.3f}"
-                    for v in speeds) if weak and speeds else "max/min strength over A-C about 1.01",
-        (f"pooled {slope.text()}; max/min " + ", ".join(f"{v:g} mm/s {r:.3g}" for v, r in ratios.items()))
-        if len(weak) >= 2 else "fewer than two weak models",
-        f"slope interval from {n} runs; {scatter_text(scatter, 'strength_Pa')}",
-        ranges_text(sel),
-        not_applicable or (band_verdict(slope, -WEAK_K_SLOPE, WEAK_K_SLOPE) if len(weak) >= 2 else "not testable here"),
-        f"weak = the 95 % interval of the log-log slope of strength vs normalK (one intercept per velocity) inside "
-        f"+-{WEAK_K_SLOPE:g}; not reproduced if it lies outside; alternative: strong increase (slope >= "
-        f"{STRONG_K_SLOPE:g}, the stiff models' claim)",
-        "normalK of C is 10 x A's; figure stretching_stress_strain.png")
-
-    # 2. strength almost linear in velocity for the weak models; alternatives: exponents 0.5 and 2
-    exps = {m: exponent_of(pulls[pulls.model == m], "strength_MPa", "strength_Pa", scatter) for m in weak}
-    st_exps = {m: claim_stats.power_exponent(speeds, [study_strength.loc[int(v), m] for v in speeds], offset=False)
-               for m in weak}
-    row("strength almost linear in velocity for weak models A-C (dynamic strengthening, Table 11)",
-        "Table 11: exponent p of strength = a v^p: " + ", ".join(f"{m} {e.p:.2f}" for m, e in st_exps.items()),
-        "; ".join(f"{m} {e.text()}" for m, e in exps.items()) if exps else "no weak model",
-        f"profile intervals of p from the velocities per model; {scatter_text(scatter, 'strength_Pa')}",
-        ranges_text(pulls[pulls.model.isin(weak)]),
-        not_applicable or (combine([claim_stats.linearity_verdict(e) for e in exps.values()])
-                           if len(speeds) >= 2 and exps else "not testable here"),
-        "per model: reproduced if p = 1 is inside the exponent's 95 % interval and 0.5 and 2 are outside "
-        "(claim_stats.linearity_verdict); over A-C: reproduced if every model is, partly if some are",
-        "figure stretching_stress_strain.png")
-
-    # 3. strong increase of strength with k for the stiff models; alternative: a weak dependence
-    sel = pulls[pulls.model.isin(stiff)]
-    slope, n = log_pooled(sel, "normalK", "strength_MPa", "velocity_mm_s", "strength_Pa", scatter)
-    st_slope, _ = log_pooled(with_k(study_frame(study_strength, stiff, speeds)), "normalK", "strength_MPa",
-                             "velocity_mm_s", "strength_Pa", None)
-    label = f"{stiff[0]}-{stiff[-1]}" if stiff else "E-G"
-    ratio = {}
-    for v in speeds if len(stiff) >= 2 else ():
-        at = sel[sel.velocity_mm_s == v].set_index("model").strength_MPa
-        ratio[v] = at.get(stiff[-1], np.nan) / at.get(stiff[0], np.nan)
-    row(f"strong increase of strength with k for stiff models {label} (Table 11)",
-        (f"Table 11 {label}: pooled log-log slope {st_slope.slope:.2f}; {stiff[-1]}/{stiff[0]} "
-         + ", ".join(f"{v:g} mm/s {study_strength.loc[int(v), stiff[-1]] / study_strength.loc[int(v), stiff[0]]:.2f}"
-                     for v in speeds)) if len(stiff) >= 2 and speeds else "G/E about 9 at 5 and 10 mm/s",
-        (f"pooled {slope.text()}; {stiff[-1]}/{stiff[0]} " + ", ".join(f"{v:g} mm/s {r:.2f}" for v, r in ratio.items()))
-        if len(stiff) >= 2 else "fewer than two stiff models run",
-        f"slope interval from {n} runs; {scatter_text(scatter, 'strength_Pa')}",
-        ranges_text(sel),
-        not_applicable or (at_least_verdict(slope, STRONG_K_SLOPE) if len(stiff) >= 2 else "not testable here"),
-        f"strong = the 95 % interval of the log-log slope of strength vs normalK (one intercept per velocity) above "
-        f"{STRONG_K_SLOPE:g}; partly: provably positive but below; not reproduced: not provably positive and below",
-        "normalK of G is 10 x E's")
-
-    # 4. type I for the weakest models and for high velocity; alternative: type I regardless of model and velocity
-    ct = cracks[(cracks.status == "ok") & cracks.velocity_mm_s.isin(speeds)]
-    ct = ct[ct.model.isin(twins)]
-    fastest = max(speeds) if speeds else np.nan
-    inside, outside, p = type_i_test(ct, ["A", "B"], fastest)
-    study_rows = pd.DataFrame([{"model": m, "velocity_mm_s": float(v), "crack_type": study_types.loc[v, m]}
-                               for v in study_types.index for m in study_types.columns])
-    s_in, s_out, s_p = type_i_test(study_rows, ["A", "B"], float(study_types.index.max()))
-    matches = int((ct.match == "yes").sum())
-    row("type I cracking for the weakest models and for high velocity (Table 12)",
-        f"Table 12: type I in {s_in:.0%} of A, B or {study_types.index.max()} mm/s runs, {s_out:.0%} of the others; "
-        f"same test: permutation p = {s_p:.3f}, {study_verdict(type_i_verdict(s_in, s_out, s_p))}",
-        (f"type I in {inside:.0%} of A, B or {fastest:g} mm/s runs, {outside:.0%} of the other runs "
-         f"({len(ct)} runs, {int((ct.crack_type == 'I').sum())} type I); permutation p = {p:.3f}; type equal to the "
-         f"study's in {matches}/{len(ct)} runs") if len(ct) else "",
-        f"permutation p from {PERMUTATIONS} shuffles of the group labels over our runs; crack type per seed not "
-        "measured (the classifier's verdict on one packing)",
-        ranges_text(ct),
-        not_applicable or type_i_verdict(inside, outside, p),
-        f"reproduced = >= {TYPE_I_GROUP_SHARE:.2g} of the group (A, B or the fastest pull) type I and the grouping "
-        f"beats shuffled labels (one-sided p <= {TYPE_I_ALPHA:g}); not reproduced if < half of the group or > half "
-        "of the other runs are type I (type I is then no mark of the group); else undecided",
-        "classifier analysis/stretching.py (thresholds in config stretching.classifier); figures "
-        "stretching_stress_strain.png, stretching_snapshots.png")
-
-    # 5, 8. strain at the energy peaks independent of velocity and k; alternative: a spread the seeds cannot make
-    for column, quantity, claim, study, fig in (
-            ("strain_at_ek_peak", "strain_at_ek_peak",
-             "strain at the kinetic-energy peak independent of velocity and k (Figs. 35-37)",
-             "'in real numbers the strain is almost the same for all simulations'", "stretching_kinetic_energy.png"),
-            ("strain_at_ep_peak", "strain_at_ep_peak",
-             "strain at the potential-energy peak independent of velocity and k (Figs. 38-40)",
-             "'the strain for which peak of energy occurs seems not to depend on the stretching velocity and k'",
-             "stretching_potential_energy.png")):
-        cv = stretching.coefficient_of_variation(pulls[column])
-        rel = scatter.rel_sd(SCENE, quantity) if scatter is not None and len(scatter) else np.nan
-        row(claim, study,
-            (f"strain {pulls[column].min():.3g}-{pulls[column].max():.3g}, coefficient of variation {cv:.2f} over "
-             f"{len(pulls)} runs") if len(pulls) else "",
-            (f"seed scatter allows a coefficient of variation of {claim_stats.SEED_SD_FACTOR * rel:.3f} "
-             f"({scatter_text(scatter, quantity)})" if np.isfinite(rel) else
-             scatter_text(scatter, quantity).split(":")[0] + ": the test is cv <= the tolerance alone"),
-            ranges_text(pulls),
-            cv_verdict(cv, rel) if np.isfinite(cv) else (no_speed or "not testable here"),
-            f"independent = coefficient of variation over the runs <= {CV_TOLERANCE:g} + {claim_stats.SEED_SD_FACTOR:g} "
-            f"x the seed's relative sd; partly <= {CV_PARTLY:g} + the same; undecided if the seed band alone exceeds "
-            f"{CV_TOLERANCE:g}", f"figure {fig}")
-
-    # 6. max kinetic energy about linear in velocity; alternatives: exponents 0.5 and 2
-    models = sorted(set(pulls.model), key=lambda m: pulls[pulls.model == m].normalK.iloc[0])
-    ek = {m: exponent_of(pulls[pulls.model == m], "max_ek_J", "max_ek_J", scatter) for m in models
-          if (pulls.model == m).sum() >= 3}
-    ek_verdicts = {m: claim_stats.linearity_verdict(e) for m, e in ek.items()}
-    row("max kinetic energy about linear in velocity (Fig. 45)", "'almost linear dependence' for every k",
-        "exponent p of max Ek = a v^p: " + "; ".join(f"{m} {e.p:.2f} ({e.lo:.2f} to {e.hi:.2f})" for m, e in ek.items()),
-        f"profile intervals of p per model (3 velocities, 1 dof); {scatter_text(scatter, 'max_ek_J')}",
-        ranges_text(pulls),
-        combine(list(ek_verdicts.values())) if ek else (no_speed or "not testable here"),
-        "per model: reproduced if p = 1 is inside the exponent's 95 % interval and 0.5 and 2 outside; over the models: "
-        "reproduced if every model is, partly if some are, not reproduced if most are not",
-        "per model: " + ", ".join(f"{m} {v}" for m, v in ek_verdicts.items()) + "; figure stretching_max_energies.png")
-
-    # 7. max potential energy about constant in velocity; alternative: it grows with velocity
-    ep = {}
-    for m in models:
-        sel = pulls[(pulls.model == m) & (pulls.max_ep_J > 0)]
-        if len(sel) >= 3:
-            rel = rel_sigmas(sel, "max_ep_J", scatter)
-            ep[m] = claim_stats.linear_fit(np.log(sel.velocity_mm_s), np.log(sel.max_ep_J), rel)
-    ep_verdicts = {m: band_verdict(s, -CONSTANT_SLOPE, CONSTANT_SLOPE) for m, s in ep.items()}
-    spans = {m: pulls[pulls.model == m].max_ep_J.max() / pulls[pulls.model == m].max_ep_J.min() for m in ep}
-    row("max potential energy about constant in velocity (Fig. 46)",
-        "'almost constant'; e.g. 200 000 N/mm: about 80 000 (printed as J) at 5-50 mm/s",
-        "log-log slope of max Epot vs velocity: " + "; ".join(f"{m} {s.slope:.2f} ({s.lo:.2f} to {s.hi:.2f}), max/min "
-                                                             f"{spans[m]:.2f}" for m, s in ep.items()),
-        f"slope intervals per model (3 velocities); {scatter_text(scatter, 'max_ep_J')}",
-        ranges_text(pulls),
-        combine(list(ep_verdicts.values())) if ep else (no_speed or "not testable here"),
-        f"per model: constant = the 95 % interval of the log-log slope of max Epot vs velocity inside "
-        f"+-{CONSTANT_SLOPE:g} (5-50 mm/s: <= 1.33 x); not reproduced outside; over the models as claim 6",
-        "per model: " + ", ".join(f"{m} {v}" for m, v in ep_verdicts.items()) + "; figure stretching_max_energies.png")
-
-    # 9. max potential energy strongly dependent on k; alternative: weakly or not
-    slope, n = log_pooled(pulls, "normalK", "max_ep_J", "velocity_mm_s", "max_ep_J", scatter)
-    row("max potential energy strongly dependent on k (Figs. 38-40)",
-        "'the maximum value of potential energy strongly depends on elastic stiffness'",
-        f"pooled log-log {slope.text()} of max Epot vs normalK" if len(pulls) else "",
-        f"slope interval from {n} runs; {scatter_text(scatter, 'max_ep_J')}",
-        ranges_text(pulls),
-        at_least_verdict(slope, STRONG_EP_SLOPE) if len(pulls) else (no_speed or "not testable here"),
-        f"strong = the 95 % interval of the log-log slope of max Epot vs normalK (one intercept per velocity) above "
-        f"{STRONG_EP_SLOPE:g}; partly: provably positive but below; not reproduced: not provably positive and below",
-        "figure stretching_max_energies.png")
-    return claims_frame(rows)
-
-
-def study_verdict(v):
-    return {"reproduced": "the test passes on the study's own table"}.get(v, f"on the study's own table: {v}")
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -685,7 +352,8 @@ def main(argv=None):
     write_table(strength, f"{t}/stretching_strength.csv", f"{t}/stretching_strength.md", float_format="%.6g")
     write_table(cracks, f"{t}/stretching_crack_types.csv", f"{t}/stretching_crack_types.md", float_format="%.6g")
     scatter = SeedScatter.from_csv(a.scatter)
-    write_table(claims(strength, cracks, young, study_strength, study_types, scatter), f"{t}/stretching_claims.csv")
+    record.write(stretching_claims.claims(strength, cracks, young, study_strength, study_types, scatter),
+                 f"{t}/stretching_claims.csv", stretching_claims.TITLE, tiers=tiers(a.tier))
     young_figure(runs, young, study_young, analysis, f"{f}/stretching_k_to_young.png")
     velocity_panels(runs, "stress", "stress / normalK", f"{f}/stretching_stress_strain.png",
                     scale=1.0 / analysis["modulus_to_Pa"], per_k=True,

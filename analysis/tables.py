@@ -1,26 +1,9 @@
-"""Writing the report tables: every table goes out as CSV and, where asked, as Markdown.
+"""Writing the report tables: every table goes out as CSV and, where asked, as Markdown, through temporary files.
 
-Claims tables (one row per finding of the study) share the columns of CLAIM_COLUMNS:
-claim, study (what the study says, with its number where it gives one), ours (our measured figure),
-uncertainty (how far ours could move: the seed scatter of analysis/uncertainty.py, the ladder's resolution error
-where one exists, and what the test read), range_study and range_ours (the range a claim across a parameter was
-judged over, the study's and ours), verdict ('reproduced', 'partly reproduced', 'not reproduced', 'undecided
-(why)' when the data cannot tell the claim from its alternative, 'not testable here', or 'not applicable (why)'
-when the runs have no data the claim needs, e.g. one's own sets of which none broke: README "Your own
-material"), test (the decision rule, fixed before any comparison; analysis/claim_stats.py), note.
+The claims tables have a record type of their own (analysis/claims/record.py), written through write_table too.
 """
 import argparse
 import os
-
-import pandas as pd
-
-CLAIM_COLUMNS = ["claim", "study", "ours", "uncertainty", "range_study", "range_ours", "verdict", "test", "note"]
-VERDICTS = ("reproduced", "partly reproduced", "not reproduced", "not testable here")
-
-
-def is_verdict(text):
-    """One of the verdict words above, or 'undecided (why)' / 'not applicable (why)'."""
-    return text in VERDICTS or text.startswith(("undecided (", "not applicable ("))
 
 
 def write_table(frame, csv_path, md_path=None, float_format="%.4g", markdown=None):
@@ -35,15 +18,6 @@ def write_table(frame, csv_path, md_path=None, float_format="%.4g", markdown=Non
         with open(tmp, "w") as f:
             f.write(markdown if markdown is not None else frame.to_markdown(index=False, floatfmt=".4g") + "\n")
         os.replace(tmp, md_path)
-
-
-def claims_frame(rows):
-    """Claims table from a list of dicts with the keys of CLAIM_COLUMNS."""
-    frame = pd.DataFrame(rows)
-    for column in CLAIM_COLUMNS:
-        if column not in frame:
-            frame[column] = ""
-    return frame[CLAIM_COLUMNS]
 
 
 def save_figure(fig, path):
@@ -65,4 +39,17 @@ def table_parser(doc, reference=True):
         parser.add_argument("--reference", required=True, help="folder of the study's tables (CSV)")
     parser.add_argument("--tables", required=True, help="folder for the CSV and Markdown tables")
     parser.add_argument("--figures", required=True, help="folder for the PNG figures")
+    parser.add_argument("--tier", action="append", default=[], metavar="NAME=CSV",
+                        help="a further tier's claims table of this scene: its verdicts beside ours (config claims.tiers)")
     return parser
+
+
+def tiers(pairs):
+    """{name: path} of the --tier NAME=CSV arguments."""
+    out = {}
+    for pair in pairs:
+        name, sep, path = pair.partition("=")
+        if not sep or not name or not path:
+            raise SystemExit(f"--tier {pair!r}: expected NAME=path/to/<scene>_claims.csv")
+        out[name] = path
+    return out

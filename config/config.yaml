@@ -294,6 +294,14 @@ calving_cohesion:
   cohesions_Pa: [1.0e+6, 2.0e+6, 4.0e+6, 8.0e+6]
   after_impact_s: 0.5
 
+claims:
+  # Every verdict in one table (results/tables/claims_summary.csv|md) and what would decide each undecided one
+  # (claims_power.csv|md, priced at this scale and at the study's: study_scale over this file). A further tier (a
+  # finished run of another config, e.g. at the study's resolution) adds its verdicts beside ours: tiers: {name: its
+  # tables folder}.
+  tiers: {}
+  study_scale: [config/paper.yaml]
+
 uncertainty:
   # The seed scatter every verdict carries (rules/uncertainty.smk, `snakemake uncertainty`; in the default target, as
   # the claims tables read it): these runs of the default study again on GenGeo packings of seeds 2 and 3 (calving:

@@ -451,6 +451,21 @@ properties:
               mass: {type: string, enum: [density, geo]}
               clamp_k_factor: {type: number, exclusiveMinimum: 0}
               bond_tolerance: {type: [number, "null"], exclusiveMinimum: 0, description: "model units; null: the .geo's bonds"}
+  claims:
+    # The claims across scenes (rules/claims.smk, plan/claims.py): further tiers whose verdicts stand beside ours, and
+    # the config files that price a design at the study's scale.
+    type: object
+    additionalProperties: false
+    properties:
+      tiers:
+        type: object
+        description: "tier name -> the tables folder of a finished run of that tier (its <scene>_claims.csv beside ours)"
+        propertyNames: {pattern: "^[a-z][a-z0-9_]*$"}
+        additionalProperties: {type: string, minLength: 1}
+      study_scale:
+        type: array
+        items: {type: string, minLength: 1}
+        description: "config files over config/config.yaml that give the study's scale (claims_power's second cost column)"
   uncertainty:
     # The seed scatter (rules/uncertainty.smk; in the default target): cases of the default study rerun on GenGeo
     # packings of other seeds. Cases are checked against each scene's runs before any job starts.

@@ -1,7 +1,7 @@
 """The Brazilian disc test (study Section 4.3, Table 8): one run per disc packing of `brazilian.packings`, the set
 of Rmin at fixed Rmax. A run's id is its packing's name.
 """
-from plan.config import enabled, engine_model_params, figure, results, table
+from plan.config import claims_tables, enabled, engine_model_params, figure, results, table
 
 NAME = "brazilian"
 PREFIX = "brazilian"
@@ -62,5 +62,5 @@ def records(config):
 
 def outputs(config):
     tables = [table(config, "brazilian_scaling", ext) for ext in ("csv", "md")]
-    tables.append(table(config, "brazilian_claims", "csv"))
+    tables += claims_tables(config, PREFIX)
     return tables + [figure(config, f"brazilian_{name}") for name in FIGURES]

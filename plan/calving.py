@@ -1,7 +1,7 @@
 """Glacier calving (study Section 5, Appendix B, Tables 13-15): one run per scenario (fall height x overhang), on the
 ice slab and the water settled once in its tank (rule calving_settle). A run's id is `h<height>_L<overhang>`.
 """
-from plan.config import enabled, engine_model_params, figure, results, table
+from plan.config import claims_tables, enabled, engine_model_params, figure, results, table
 from plan.packings import packing_id
 
 NAME = "calving"
@@ -109,5 +109,5 @@ def analysis_params(config):
 
 def outputs(config):
     tables = [table(config, f"calving_{name}", ext) for name in ("receivers", "impact") for ext in ("csv", "md")]
-    tables.append(table(config, "calving_claims", "csv"))
+    tables += claims_tables(config, PREFIX)
     return tables + figures(config)

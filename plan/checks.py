@@ -110,6 +110,10 @@ def validate_config(config, ladder=True):
         from plan import uncertainty
 
         problems += uncertainty.problems(config)
+    if not problems:
+        from plan import claims
+
+        problems += claims.problems(config)
     if problems:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(problems))
 

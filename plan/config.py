@@ -58,6 +58,12 @@ def table(config, name, ext):
     return results(config, "tables", f"{name}.{ext}")
 
 
+def claims_tables(config, prefix):
+    """A scene's claims table, its Markdown twin and its designs (analysis/claims/record.py write)."""
+    return [table(config, f"{prefix}_claims", "csv"), table(config, f"{prefix}_claims", "md"),
+            table(config, f"{prefix}_claims_designs", "csv")]
+
+
 def figure(config, name):
     return results(config, "figures", f"{name}.png")
 

@@ -1,7 +1,7 @@
 """Uniaxial stretching (study Section 4.4, Tables 9-12): every model of Table 10 (normalK in the study's units) at the
 calibration velocity and at each stretching velocity. A run's id is `<model>_v<velocity in mm/s>`, e.g. `G_v5`.
 """
-from plan.config import ConfigError, enabled, engine_model_params, figure, results, table
+from plan.config import ConfigError, claims_tables, enabled, engine_model_params, figure, results, table
 
 NAME = "stretching"
 PREFIX = "stretching"
@@ -113,5 +113,5 @@ def analysis_params(config):
 def outputs(config):
     tables = [table(config, f"stretching_{name}", ext)
               for name in ("k_to_young", "strength", "crack_types") for ext in ("csv", "md")]
-    tables.append(table(config, "stretching_claims", "csv"))
+    tables += claims_tables(config, PREFIX)
     return tables + [figure(config, f"stretching_{name}") for name in FIGURES]

@@ -7,7 +7,7 @@ import os
 
 import pandas as pd
 
-from plan.config import ConfigError, enabled, engine_model_params, figure, in_root, results, table
+from plan.config import ConfigError, claims_tables, enabled, engine_model_params, figure, in_root, results, table
 
 NAME = "uniaxial_compression"
 PREFIX = "uniaxial"            # of its tables: results/tables/uniaxial_*.csv
@@ -122,5 +122,5 @@ def records(config):
 
 def outputs(config):
     tables = [table(config, f"uniaxial_{name}", ext) for name in ("micro_macro", "energy_shares") for ext in ("csv", "md")]
-    tables.append(table(config, "uniaxial_claims", "csv"))
+    tables += claims_tables(config, PREFIX)
     return tables + [figure(config, f"uniaxial_{name}") for name in FIGURES]

@@ -34,12 +34,15 @@ rule brazilian_tables:
     input:
         records=brazilian.records(config),
         code=["analysis/brazilian.py", "analysis/brazilian_tables.py", "analysis/tables.py", "analysis/claim_stats.py",
-              "analysis/uncertainty.py"],
+              "analysis/uncertainty.py", "analysis/claims/brazilian.py", "analysis/claims/record.py", "analysis/claims/power.py"],
         scatter=get_seed_scatter,
+        tiers=claims.tier_inputs(config, "brazilian"),
     output:
         scaling=f"{RESULTS}/tables/brazilian_scaling.csv",
         scaling_md=f"{RESULTS}/tables/brazilian_scaling.md",
         claims=f"{RESULTS}/tables/brazilian_claims.csv",
+        claims_md=f"{RESULTS}/tables/brazilian_claims.md",
+        designs=f"{RESULTS}/tables/brazilian_claims_designs.csv",
         load_figure=f"{RESULTS}/figures/brazilian_load_displacement.png",
         bonds_figure=f"{RESULTS}/figures/brazilian_broken_bonds.png",
         energy_figure=f"{RESULTS}/figures/brazilian_energies.png",
@@ -49,6 +52,7 @@ rule brazilian_tables:
     params:
         python=PYTHON,
         scatter=scatter_arg,
+        tiers=claims.tier_args(config, "brazilian"),
         ladder=ladder_arg,
         ladder_digest=ladder_digest,
         tables=lambda wildcards, output: os.path.dirname(output.scaling),
@@ -61,4 +65,5 @@ rule brazilian_tables:
         **resources_for("tables"),
     shell:
         "{params.python} -m analysis.brazilian_tables --records {input.records}"
-        " --tables {params.tables} --figures {params.figures} {params.scatter} {params.ladder} > {log} 2>&1"
+        " --tables {params.tables} --figures {params.figures} {params.scatter} {params.ladder}"
+        " {params.tiers} > {log} 2>&1"

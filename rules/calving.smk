@@ -60,14 +60,17 @@ rule calving_tables:
         records=calving.records(config),
         study=reference_files(config, "table14_calving_water_receivers.csv", "table15_calving_glacier_receivers.csv"),
         code=["analysis/calving.py", "analysis/calving_tables.py", "analysis/tables.py", "analysis/claim_stats.py",
-              "analysis/uncertainty.py"],
+              "analysis/uncertainty.py", "analysis/claims/calving.py", "analysis/claims/record.py", "analysis/claims/power.py"],
         scatter=get_seed_scatter,
+        tiers=claims.tier_inputs(config, "calving"),
     output:
         receivers=f"{RESULTS}/tables/calving_receivers.csv",
         receivers_md=f"{RESULTS}/tables/calving_receivers.md",
         impact=f"{RESULTS}/tables/calving_impact.csv",
         impact_md=f"{RESULTS}/tables/calving_impact.md",
         claims=f"{RESULTS}/tables/calving_claims.csv",
+        claims_md=f"{RESULTS}/tables/calving_claims.md",
+        designs=f"{RESULTS}/tables/calving_claims_designs.csv",
         figures=calving.figures(config),
     params:
         reference=lambda wildcards, input: os.path.dirname(input.study[0]),
@@ -75,6 +78,7 @@ rule calving_tables:
         figures=lambda wildcards, output: os.path.dirname(output.figures[0]),
         python=PYTHON,
         scatter=scatter_arg,
+        tiers=claims.tier_args(config, "calving"),
         ladder=ladder_arg,
         ladder_digest=ladder_digest,
         **(calving.analysis_params(config) if enabled(config, "calving") else {"main_event_fraction": 0, "onset_fraction": 0}),
@@ -87,4 +91,5 @@ rule calving_tables:
     shell:
         "{params.python} -m analysis.calving_tables --records {input.records} --reference {params.reference}"
         " --tables {params.tables} --figures {params.figures}"
-        " --main-event-fraction {params.main_event_fraction} --onset-fraction {params.onset_fraction} {params.scatter} {params.ladder} > {log} 2>&1"
+        " --main-event-fraction {params.main_event_fraction} --onset-fraction {params.onset_fraction} {params.scatter} {params.ladder}"
+        " {params.tiers} > {log} 2>&1"

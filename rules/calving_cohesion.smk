@@ -26,7 +26,8 @@ rule calving_cohesion_table:
     # scenario, and the one with most room on both sides (the centre of the admissible interval).
     input:
         records=calving_cohesion.records(config),
-        code=["analysis/calving_cohesion.py", "analysis/calving_tables.py", "analysis/records.py", "analysis/tables.py"],
+        code=["analysis/calving_cohesion.py", "analysis/calving_tables.py", "analysis/claims/calving.py",
+              "analysis/records.py", "analysis/tables.py"],
     output:
         table=f"{RESULTS}/tables/calving_cohesion.csv",
         table_md=f"{RESULTS}/tables/calving_cohesion.md",

@@ -8,8 +8,8 @@ import shutil
 import sys
 
 sys.path.insert(0, workflow.basedir)
-from plan import (audit, brazilian, calibration, calving, calving_cohesion, engine_comparison, ladder, packings,  # noqa: E402
-                  radius_ratio, sample_size, stability, stretching, uncertainty, uniaxial_compression)
+from plan import (audit, brazilian, calibration, calving, calving_cohesion, claims, engine_comparison, ladder,  # noqa: E402
+                  packings, radius_ratio, sample_size, stability, stretching, uncertainty, uniaxial_compression)
 from plan.checks import require, validate_config  # noqa: E402
 from plan.config import enabled, resources, retries, study_reference_files as reference_files  # noqa: E402
 from plan.scenes import SCENES, study_outputs as study_targets  # noqa: E402

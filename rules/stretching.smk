@@ -36,8 +36,9 @@ rule stretching_tables:
         study=reference_files(config, "table10_stretching_k_to_young.csv", "table11_stretching_strength_MPa.csv",
                                     "table12_stretching_crack_types.csv"),
         code=["analysis/stretching.py", "analysis/stretching_tables.py", "analysis/tables.py", "analysis/claim_stats.py",
-              "analysis/uncertainty.py"],
+              "analysis/uncertainty.py", "analysis/claims/stretching.py", "analysis/claims/record.py", "analysis/claims/power.py"],
         scatter=get_seed_scatter,
+        tiers=claims.tier_inputs(config, "stretching"),
     output:
         stretching.outputs(config),
     params:
@@ -47,6 +48,7 @@ rule stretching_tables:
         analysis=to_json(stretching.analysis_params(config)),
         python=PYTHON,
         scatter=scatter_arg,
+        tiers=claims.tier_args(config, "stretching"),
     log:
         f"{RESULTS}/logs/stretching_tables.log",
     benchmark:
@@ -55,4 +57,5 @@ rule stretching_tables:
         **resources_for("tables"),
     shell:
         "{params.python} -m analysis.stretching_tables --records {input.records} --reference {params.reference}"
-        " --tables {params.tables} --figures {params.figures} --analysis {params.analysis:q} {params.scatter} > {log} 2>&1"
+        " --tables {params.tables} --figures {params.figures} --analysis {params.analysis:q} {params.scatter}"
+        " {params.tiers} > {log} 2>&1"

@@ -36,14 +36,17 @@ rule uniaxial_compression_tables:
                                     "table6_uniaxial_potential_energy_shares.csv",
                                     "table7_uniaxial_kinetic_energy_shares.csv"),
         code=["analysis/uniaxial_tables.py", "analysis/uniaxial.py", "analysis/tables.py", "analysis/claim_stats.py",
-              "analysis/uncertainty.py"],
+              "analysis/uncertainty.py", "analysis/claims/uniaxial.py", "analysis/claims/record.py", "analysis/claims/power.py"],
         scatter=get_seed_scatter,
+        tiers=claims.tier_inputs(config, "uniaxial"),
     output:
         micro_macro=report(f"{RESULTS}/tables/uniaxial_micro_macro.csv", caption="../report/uniaxial_compression.rst", category="Uniaxial compression", subcategory="tables"),
         micro_macro_md=f"{RESULTS}/tables/uniaxial_micro_macro.md",
         energy=report(f"{RESULTS}/tables/uniaxial_energy_shares.csv", caption="../report/uniaxial_compression.rst", category="Uniaxial compression", subcategory="tables"),
         energy_md=f"{RESULTS}/tables/uniaxial_energy_shares.md",
         claims=report(f"{RESULTS}/tables/uniaxial_claims.csv", caption="../report/uniaxial_compression.rst", category="Uniaxial compression", subcategory="tables"),
+        claims_md=f"{RESULTS}/tables/uniaxial_claims.md",
+        designs=f"{RESULTS}/tables/uniaxial_claims_designs.csv",
         stress_strain_940=report(f"{RESULTS}/figures/uniaxial_stress_strain_940.png", caption="../report/uniaxial_compression.rst", category="Uniaxial compression", subcategory="figures"),
         stress_strain_2260=report(f"{RESULTS}/figures/uniaxial_stress_strain_2260.png", caption="../report/uniaxial_compression.rst", category="Uniaxial compression", subcategory="figures"),
         energy_figure=report(f"{RESULTS}/figures/uniaxial_energy_shares.png", caption="../report/uniaxial_compression.rst", category="Uniaxial compression", subcategory="figures"),
@@ -54,6 +57,7 @@ rule uniaxial_compression_tables:
         figures=lambda wildcards, output: os.path.dirname(output.young_figure),
         python=PYTHON,
         scatter=scatter_arg,
+        tiers=claims.tier_args(config, "uniaxial"),
     log:
         f"{RESULTS}/logs/uniaxial_compression_tables.log",
     benchmark:
@@ -62,4 +66,5 @@ rule uniaxial_compression_tables:
         **resources_for("tables"),
     shell:
         "{params.python} -m analysis.uniaxial_tables --records {input.records} --reference {params.reference}"
-        " --tables {params.tables} --figures {params.figures} {params.scatter} > {log} 2>&1"
+        " --tables {params.tables} --figures {params.figures} {params.scatter}"
+        " {params.tiers} > {log} 2>&1"

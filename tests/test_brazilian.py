@@ -17,7 +17,7 @@ sys.path.insert(0, ROOT)
 from analysis import brazilian  # noqa: E402
 from plan.checks import ConfigError, validate_config  # noqa: E402
 from analysis.records import read_record  # noqa: E402
-from analysis.tables import is_verdict  # noqa: E402
+from analysis.claims.record import is_verdict  # noqa: E402
 
 TARGETS = ["tables/brazilian_scaling.csv", "tables/brazilian_scaling.md", "tables/brazilian_claims.csv"]
 FIGURES = ["load_displacement", "broken_bonds", "energies", "gamma", "scaling", "broken_disc"]

@@ -16,7 +16,7 @@ sys.path.insert(0, ROOT)
 from analysis import calving, calving_tables  # noqa: E402
 from plan.checks import ConfigError, validate_config  # noqa: E402
 from analysis.records import read_record  # noqa: E402
-from analysis.tables import is_verdict  # noqa: E402
+from analysis.claims.record import is_verdict  # noqa: E402
 from yade_scripts.calving_scene import receiver_target, stop_reason  # noqa: E402
 
 TARGETS = ["tables/calving_receivers.csv", "tables/calving_receivers.md", "tables/calving_impact.csv",
@@ -164,7 +164,7 @@ def test_smoke_block_breaks_off_and_receivers_record(calving_smoke):
     assert a["detached"] and a["falling_particles"] > 0
     # the study's design goals at the smoke's cohesion: the main body stands, the block breaks into pieces
     assert a["main_body_kept_fraction"] >= 0.95, a["main_body_kept_fraction"]
-    assert a["falling_fragments_ge3"] >= 2 or a["largest_fragment_share"] < 0.8  # the claim's rule (calving_tables)
+    assert a["falling_fragments_ge3"] >= 2 or a["largest_fragment_share"] < 0.8  # the claim's rule (analysis/claims/calving.py)
     assert 0.0 <= a["t_crack"] < a["t_impact"]
     # the block cannot reach the water faster than free fall from the fall height
     assert a["t_impact"] > a["t_free_fall"]

@@ -8,7 +8,7 @@ import pytest
 import yaml
 
 from analysis import calving_cohesion as cc
-from analysis import calving_tables
+from analysis.claims import calving as calving_claims
 from conftest import ROOT, default_config
 from plan import calving_cohesion as plan_cc
 from plan.checks import ConfigError, require, validate_config
@@ -42,20 +42,20 @@ def rows(make, scenarios=("h5_L10", "h10_L11"), grid=GRID):
 
 
 def test_goal_thresholds_are_the_claims_own():
-    assert cc.KEPT_FRACTION is calving_tables.KEPT_FRACTION
-    assert cc.PIECE_SHARE is calving_tables.PIECE_SHARE
-    assert cc.breaks_into_pieces is calving_tables.breaks_into_pieces
+    assert cc.KEPT_FRACTION is calving_claims.KEPT_FRACTION
+    assert cc.PIECE_SHARE is calving_claims.PIECE_SHARE
+    assert cc.breaks_into_pieces is calving_claims.breaks_into_pieces
 
 
 def test_each_goal_from_the_attributes():
-    k = calving_tables.KEPT_FRACTION
+    k = calving_claims.KEPT_FRACTION
     assert cc.goals_row(attrs("h5_L10", 1e6))["meets_all"]
     assert cc.goals_row(attrs("h5_L10", 1e6, kept=k))["main_body_kept"]  # >= the threshold
     assert not cc.goals_row(attrs("h5_L10", 1e6, kept=k - 1e-3))["main_body_kept"]
     assert not cc.goals_row(attrs("h5_L10", 1e6, detached=False))["meets_all"]
     # pieces: two fragments of >= 3, or the largest below the share
     assert cc.goals_row(attrs("h5_L10", 1e6, fragments_ge3=2, largest=0.9))["breaks_into_pieces"]
-    assert cc.goals_row(attrs("h5_L10", 1e6, fragments_ge3=1, largest=calving_tables.PIECE_SHARE - 0.01))["breaks_into_pieces"]
+    assert cc.goals_row(attrs("h5_L10", 1e6, fragments_ge3=1, largest=calving_claims.PIECE_SHARE - 0.01))["breaks_into_pieces"]
     one_block = cc.goals_row(attrs("h5_L10", 1e6, fragments_ge3=1, largest=0.95))
     assert not one_block["breaks_into_pieces"] and not one_block["meets_all"]
     assert not cc.goals_row(attrs("h5_L10", 1e6, fragments_ge3=0, largest=float("nan")))["breaks_into_pieces"]

@@ -1,13 +1,16 @@
-"""Positive and negative controls of every calving claim (analysis/calving_tables.claims): synthetic receiver
-metrics and scenario summaries in the format load() builds, where the claim is true (-> 'reproduced') and where it
-is false (-> not 'reproduced'); the ladder's resolution error widens the bands. Pure Python, no YADE."""
+"""Positive and negative controls of every calving claim (analysis/claims/calving.py): synthetic receiver
+metrics and scenario summaries in the format calving_tables.load() builds, where the claim is true (-> 'reproduced')
+and where it is false (-> not 'reproduced'); the ladder's resolution error widens the bands. Every claim is a Claim
+whose Decision re-judges to its verdict (Claim checks it on construction). Pure Python, no YADE."""
 import math
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 
 from analysis import calving, calving_tables as ct
+from analysis.claims import calving as cc, power, record
 from analysis.uncertainty import SeedScatter
 
 TABLE14 = pd.read_csv(Path(__file__).resolve().parents[1] / "reference" / "table14_calving_water_receivers.csv")
@@ -83,9 +86,14 @@ def world(true=True, ordered_surface=None):
     return pd.DataFrame(metrics), pd.DataFrame(summaries)
 
 
-def verdicts(true, sc, lad, **kw):
+def claim_list(true, sc, lad, **kw):
     metrics, summaries = world(true, **kw)
-    table = ct.claims(metrics, summaries, TABLE14, "results/figures", sc, lad)
+    return cc.claims(metrics, summaries, TABLE14, "results/figures", sc, lad)
+
+
+def verdicts(true, sc, lad, **kw):
+    """{key of CLAIMS: the claim's row (record.COLUMNS)}."""
+    table = record.frame(claim_list(true, sc, lad, **kw))
     assert len(table) == len(CLAIMS)
     out = {}
     for key in CLAIMS:
@@ -93,6 +101,12 @@ def verdicts(true, sc, lad, **kw):
         assert len(hit) == 1, key
         out[key] = hit.iloc[0]
     return out
+
+
+WORLDS = {"positive": (True, {}), "negative": (False, {}),
+          "negative, surface ordered": (False, {"ordered_surface": True})}
+DESIGNS = {"ladder 5 %, 2 %": (scatter(), ladder(0.05, 0.02)), "ladder 60 %, 2 %": (scatter(), ladder(0.6, 0.02)),
+           "ladder 26 %, 21 %": (scatter(), ladder(0.26, 0.21)), "no scatter, no ladder": (None, None)}
 
 
 @pytest.mark.parametrize("claim", CLAIMS)
@@ -125,8 +139,8 @@ def test_large_peak_error_makes_peak_orders_undecided():
 
 def test_without_ladder_the_uncertainty_says_so():
     rows = verdicts(True, None, None)
-    assert ct.NO_LADDER in rows["Contact time"].uncertainty
-    assert ct.NO_LADDER in rows["acceleration decreases with distance"].uncertainty
+    assert cc.NO_LADDER in rows["Contact time"].uncertainty
+    assert cc.NO_LADDER in rows["acceleration decreases with distance"].uncertainty
 
 
 def test_read_ladder_absent_and_present(tmp_path):
@@ -135,14 +149,83 @@ def test_read_ladder_absent_and_present(tmp_path):
     frame.to_csv(tmp_path / "e.csv", index=False)
     got = ct.read_ladder(str(tmp_path / "e.csv"))
     assert set(got.scene) == {"calving"}
-    rel, text = ct.ladder_error(got, "impact_time_s")
-    assert rel == pytest.approx(0.1) and "10 %" in text
+    rel, text, short = cc.ladder_error(got, "impact_time_s")
+    assert rel == pytest.approx(0.1) and "10 %" in text and "10 %" in short
 
 
 def test_one_scenario_is_not_enough_to_reject_a_random_order():
     metrics, summaries = world(True)
     keep = "h5_L10"
-    table = ct.claims(metrics[metrics.scenario == keep], summaries[summaries.scenario == keep], TABLE14,
-                      "results/figures", scatter(), ladder(0.05, 0.02))
+    table = record.frame(cc.claims(metrics[metrics.scenario == keep], summaries[summaries.scenario == keep], TABLE14,
+                                   "results/figures", scatter(), ladder(0.05, 0.02)))
     row = table[table.claim.str.contains("acceleration decreases with distance")].iloc[0]
     assert row.verdict.startswith("undecided"), row.verdict
+
+
+@pytest.mark.parametrize("design", DESIGNS)
+@pytest.mark.parametrize("world_", WORLDS)
+def test_claims_are_records_with_their_rule(world_, design):
+    """Every claim of the controls (each built as a Claim: its Decision's rule gives its verdict on today's numbers)
+    has a unique short id, a short uncertainty and study summary, a Decision whose rule recounts the verdict from
+    the values and bands, and an undecided one has bands that more seeds shrink (basis 'seeds' or 'points')."""
+    true, kw = WORLDS[world_]
+    got = claim_list(true, *DESIGNS[design], **kw)
+    ids = [c.id for c in got]
+    assert len(set(ids)) == len(ids) == len(CLAIMS)
+    for c in got:
+        assert c.scene == "calving" and len(c.id) <= 32 and c.id == c.id.lower(), c.id
+        assert 0 < len(c.summary_study) <= 60 and 0 < len(c.uncertainty) <= 160, (c.id, c.uncertainty)
+        d = c.decision
+        assert d is not None, c.id
+        assert d.verdict() == c.verdict
+        assert d.judge(d.values, d.bands) == c.verdict
+        assert d.cases and set(d.cases) <= {f"h{h}_L{o}" for h in (3, 5, 10) for o in (9, 10, 11)}, (c.id, d.cases)
+        assert len(d.floors) == len(d.values) and np.all(d.floors <= d.bands)
+        if record.is_undecided(c.verdict):
+            assert d.basis in ("seeds", "points"), c.id
+
+
+def test_judges_recount_from_other_bands():
+    """The per-scenario claims recount: zero bands decide every step on the values alone (the overlap counts
+    vanish), huge bands make every order claim undecided; the power analysis runs the rules on drawn values."""
+    got = {c.id: c for c in claim_list(True, scatter(), ladder(0.6, 0.02))}
+    d = got["no_water_trend_on_volume"].decision
+    assert record.is_undecided(d.verdict())
+    assert d.verdict(bands=np.zeros_like(d.bands)) == "reproduced"
+    d = got["surface_peak_falls_with_distance"].decision
+    assert d.verdict(bands=np.zeros_like(d.bands)) == "reproduced"
+    assert d.verdict(bands=1e9 * np.ones_like(d.bands)) == "undecided (the bands overlap in 9 of 9 scenarios)"
+    for c in got.values():
+        if c.decision.basis == "seeds":
+            assert 0.0 <= power.power(c.decision, 4, draws=20) <= 1.0
+
+
+def test_ladder_error_is_the_floor_of_the_peak_bands():
+    """The ladder's relative error of R1's peak is the part of each peak band more seeds do not shrink; one sampling
+    interval is that of each receiver time's band; the impact's ladder error that of the contact-time bands."""
+    got = {c.id: c.decision for c in claim_list(True, scatter(), ladder(0.05, 0.02))}
+    d = got["surface_peak_falls_with_distance"]
+    assert d.floors == pytest.approx(0.05 * np.abs(d.values))
+    assert np.all(d.bands > d.floors)  # + 2 x the seed sd
+    d = got["arrival_later_with_distance"]
+    assert d.floors == pytest.approx(np.full(len(d.values), 0.005))
+    d = got["contact_is_free_fall_plus_delay"]
+    assert np.all(d.floors > 0) and np.all(d.floors < d.bands)
+
+
+def test_not_applicable_without_a_study_height():
+    metrics, summaries = world(True)
+    shift = {3: 3.5, 5: 5.5, 10: 10.5}
+    metrics, summaries = metrics.assign(height_m=metrics.height_m.map(shift)), summaries.assign(
+        height_m=summaries.height_m.map(shift))
+    got = {c.id: c for c in cc.claims(metrics, summaries, TABLE14, "results/figures", scatter(), ladder(0.05, 0.02))}
+    contact = got["contact_is_free_fall_plus_delay"]
+    assert contact.verdict == cc.NO_STUDY_HEIGHT and contact.decision is None
+
+
+def test_no_stable_scenario_is_not_testable():
+    metrics, summaries = world(True)
+    got = cc.claims(metrics.assign(status="unstable"), summaries.assign(status="unstable"), TABLE14,
+                    "results/figures", scatter(), ladder(0.05, 0.02))
+    assert "contact_is_free_fall_plus_delay" not in [c.id for c in got]  # no stable run: no contact row (as before)
+    assert all(c.verdict == "not testable here" for c in got), [(c.id, c.verdict) for c in got]

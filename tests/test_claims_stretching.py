@@ -1,6 +1,7 @@
-"""Positive and negative controls of every stretching claim (analysis/stretching_tables.claims): synthetic tables in
-the format main() builds, where the claim is true (-> 'reproduced') and where it is false (-> not 'reproduced').
-Pure Python, no YADE."""
+"""Positive and negative controls of every stretching claim (analysis/claims/stretching.py): synthetic tables in the
+format analysis/stretching_tables.main() builds, where the claim is true (-> 'reproduced') and where it is false
+(-> not 'reproduced'); and the claims' records: unique ids, decisions that re-judge to the verdict, undecided claims
+with a band that more seeds or points would narrow. Pure Python, no YADE."""
 from pathlib import Path
 
 import numpy as np
@@ -8,6 +9,8 @@ import pandas as pd
 import pytest
 
 from analysis import stretching_tables as st
+from analysis.claims import record
+from analysis.claims import stretching as sc_claims
 from analysis.uncertainty import COLUMNS, SeedScatter
 
 REFERENCE = Path(__file__).resolve().parents[1] / "reference"
@@ -57,8 +60,12 @@ def world(true=True):
     return frame, cracks, study_strength, study_types
 
 
+def claim_list(strength, cracks, study_strength, study_types, sc):
+    return sc_claims.claims(strength, cracks, pd.DataFrame(), study_strength, study_types, sc)
+
+
 def verdicts(strength, cracks, study_strength, study_types, sc):
-    table = st.claims(strength, cracks, pd.DataFrame(), study_strength, study_types, sc)
+    table = record.frame(claim_list(strength, cracks, study_strength, study_types, sc))
     assert len(table) == len(CLAIMS)
     out = {}
     for key in CLAIMS:
@@ -118,3 +125,128 @@ def test_without_scatter_every_row_says_so():
 def test_scatter_option_missing_file_is_empty(tmp_path):
     assert len(SeedScatter.from_csv(str(tmp_path / "absent.csv"))) == 0
     assert list(SeedScatter.from_rows([]).frame.columns) == COLUMNS
+
+
+# --- the claims as records (analysis/claims/record.py) ------------------------------------------------------------
+
+def shuffled_world():
+    strength, cracks, study_strength, study_types = world(True)
+    return strength, cracks.assign(crack_type=np.random.default_rng(3).permutation(cracks.crack_type.to_numpy())), \
+        study_strength, study_types
+
+
+def untwinned_world():
+    strength, cracks, study_strength, study_types = world(True)
+    return strength.assign(study_twin=False), cracks, study_strength, study_types
+
+
+WORLDS = {"true": lambda: (*world(True), scatter()), "false": lambda: (*world(False), scatter()),
+          "wide seeds": lambda: (*world(True), scatter(rel=0.15)), "no scatter": lambda: (*world(True), None),
+          "shuffled": lambda: (*shuffled_world(), scatter()), "no twins": lambda: (*untwinned_world(), scatter())}
+
+
+@pytest.fixture(scope="module")
+def every_world():
+    """Building the claims checks each decision's rule against its verdict (Claim.__post_init__)."""
+    return {name: claim_list(*make()) for name, make in WORLDS.items()}
+
+
+def test_ids_unique_short_and_stable(every_world):
+    ids = [c.id for c in every_world["true"]]
+    assert len(set(ids)) == len(ids) == len(CLAIMS)
+    assert all(len(i) <= 32 and i == i.lower() and " " not in i for i in ids)
+    for claims in every_world.values():
+        assert [c.id for c in claims] == ids
+
+
+def test_texts_short(every_world):
+    for claims in every_world.values():
+        for c in claims:
+            assert 0 < len(c.summary_study) <= 60, (c.id, c.summary_study)
+            assert len(c.uncertainty) <= sc_claims.UNCERTAINTY_CHARS, (c.id, c.uncertainty)
+
+
+def test_every_decision_rejudges_to_its_verdict(every_world):
+    for name, claims in every_world.items():
+        for c in claims:
+            if c.decision is None:
+                assert c.verdict.startswith(("not applicable", "not testable")), (name, c.id, c.verdict)
+            elif not c.verdict.startswith(("not applicable", "not testable")):
+                assert c.decision.verdict() == c.verdict, (name, c.id)
+                assert c.decision.basis in record.BASES
+
+
+def test_undecided_claims_have_a_band_that_samples_narrow(every_world):
+    undecided = [(name, c) for name, claims in every_world.items() for c in claims if record.is_undecided(c.verdict)]
+    assert undecided, "the wide-seeds world leaves the strain claims undecided"
+    for name, c in undecided:
+        assert c.decision.basis in ("seeds", "points"), (name, c.id)
+        assert c.decision.band > 0, (name, c.id)
+
+
+def test_bases():
+    basis = {c.id: c.decision.basis for c in claim_list(*world(True), scatter())}
+    assert basis == {"strength_weak_in_k_models_a_c": "points", "strength_linear_in_v_models_a_c": "points",
+                     "strength_strong_in_k_models_e_g": "points", "type_i_marks_weak_or_fast": "none",
+                     "ek_peak_strain_independent": "seeds", "ep_peak_strain_independent": "seeds",
+                     "max_ek_linear_in_v": "points", "max_ep_constant_in_v": "points", "max_ep_strong_in_k": "points"}
+
+
+def by_id(claims):
+    return {c.id: c for c in claims}
+
+
+def test_seed_band_decides_the_strain_claim(every_world):
+    """The wide seed band leaves the strain claim undecided; the same cv with a band below the tolerance passes
+    (more seeds would decide it), and the band is SEED_SD_FACTOR x the seed's relative sd."""
+    c = by_id(every_world["wide seeds"])["ek_peak_strain_independent"]
+    d = c.decision
+    assert d.band == pytest.approx(2 * 0.15) and set(d.cases) == {"A_v5", "G_v5"}
+    assert d.verdict(bands=[0.05]) == "reproduced"
+    assert d.verdict(values=[0.5], bands=[0.05]) == "not reproduced"
+
+
+def test_slope_rule_rebuilds_the_interval():
+    """Each fit's interval moves with the value and scales with the band in proportion; today's numbers give
+    today's interval."""
+    slope = sc_claims.claim_stats.Slope(0.4, 0.25, 0.6, 0.0, 1.0, 5)
+    same = sc_claims.moved(slope, 0.4, sc_claims.half_width(slope))
+    assert (same.lo, same.hi) == (0.25, 0.6)
+    narrow = sc_claims.moved(slope, 0.4, sc_claims.half_width(slope) / 5)
+    assert narrow.lo == pytest.approx(0.4 - 0.03) and narrow.hi == pytest.approx(0.4 + 0.04)
+    c = by_id(claim_list(*world(False), scatter()))["strength_weak_in_k_models_a_c"]
+    assert c.verdict == "not reproduced" and c.decision.basis == "points" and c.decision.points == 9
+    assert c.decision.verdict(values=[0.0]) == "reproduced"
+    assert c.decision.verdict(values=[0.24]).startswith("undecided")     # 0.24 +- 0.02 straddles 0.25
+
+
+def test_combined_claim_shows_the_deciding_model():
+    claims = by_id(claim_list(*world(False), scatter()))
+    d = claims["max_ek_linear_in_v"].decision
+    assert len(d.values) == 7 and d.points == 3 and d.dof == 1
+    ones = np.ones(7)
+    assert d.verdict(values=ones, bands=0.1 * ones) == "reproduced"
+    assert d.verdict(values=np.r_[ones[:6], 2.0], bands=0.1 * ones) == "partly reproduced"
+
+
+def test_type_i_decision_reads_the_shares_and_p(every_world):
+    d = by_id(every_world["false"])["type_i_marks_weak_or_fast"].decision
+    assert d.basis == "none" and d.index == 1 and d.value == 1.0        # type I everywhere: the others' share decides
+    assert d.verdict(values=[1.0, 0.0, 0.001]) == "reproduced"
+    assert d.verdict(values=[1.0, 0.0, 0.5]).startswith("undecided")
+
+
+def test_no_study_model_makes_the_model_claims_not_applicable(every_world):
+    claims = by_id(every_world["no twins"])
+    for key in ("strength_weak_in_k_models_a_c", "strength_linear_in_v_models_a_c",
+                "strength_strong_in_k_models_e_g", "type_i_marks_weak_or_fast"):
+        assert claims[key].verdict.startswith("not applicable ("), key
+        assert claims[key].decision is None
+
+
+def test_write_gives_csv_and_markdown(tmp_path, every_world):
+    path = str(tmp_path / "stretching_claims.csv")
+    table = record.write(every_world["true"], path, sc_claims.TITLE)
+    back = record.read(path)
+    assert list(back.columns) == record.COLUMNS and list(back.verdict) == list(table.verdict)
+    assert open(path[:-4] + ".md").read().startswith(f"# {sc_claims.TITLE}")

@@ -79,3 +79,14 @@ def test_snakemake_refuses_bad_config_before_any_job(tmp_path):
     assert proc.returncode != 0
     assert "uniaxial_compression.dt_fraction" in proc.stdout and "(0, 1]" in proc.stdout
     assert not (tmp_path / "res").exists()  # nothing ran, nothing was written
+
+
+def test_a_claims_tier_that_is_the_run_itself_is_refused(config):
+    config["claims"]["tiers"] = {"decide": config["results_dir"] + "/tables"}
+    message = error_of(config)
+    assert "claims.tiers.decide" in message and "own tables folder" in message
+
+
+def test_a_claims_tier_name_outside_the_pattern_is_refused(config):
+    config["claims"]["tiers"] = {"Study Scale": "results_paper/tables"}
+    assert "claims.tiers" in error_of(config)

@@ -19,7 +19,7 @@ sys.path.insert(0, ROOT)
 from analysis import stretching  # noqa: E402
 from plan.checks import ConfigError, validate_config  # noqa: E402
 from analysis.records import read_record  # noqa: E402
-from analysis.tables import is_verdict  # noqa: E402
+from analysis.claims.record import is_verdict  # noqa: E402
 
 SCRIPT = os.path.join(ROOT, "tests", "yade", "two_sphere_nrot.py")
 
