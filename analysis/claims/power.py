@@ -220,7 +220,7 @@ def price(designs, scatter, cost_default, cost_study):
             return sum(known) if runs and len(known) == len(runs) else math.nan
         note = r["note"]
         if r["basis"] == "points" and runs:
-            note += "; the new points priced at the mean run of today's points"
+            note += " spread evenly over the range judged today, each priced as the mean run of today's points"
         if missing:
             note += f"; no cost model for {', '.join(missing)}"
         rows.append({**{k: r[k] for k in r.index if k in POWER_COLUMNS},
