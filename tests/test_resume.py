@@ -134,3 +134,25 @@ def test_checkpoint_of_another_run_is_ignored(smoke_results, tmp_path):
     assert fresh_attrs["resumed_from_step"] == 0
     np.testing.assert_array_equal(fresh["bonds_intact"], reference["bonds_intact"])
     np.testing.assert_allclose(fresh["stress_axial"], reference["stress_axial"], rtol=0, atol=0)
+
+
+def test_a_checkpoint_that_cannot_be_written_does_not_stop_the_run(smoke_results, tmp_path):
+    """A checkpoint write that fails (here: its files lead to /dev/full, as on a full disk or over a quota) is logged
+    and the run goes on to its record, the same as the uninterrupted one. Before, O.save to <out>.checkpoint.save
+    .yade.gz spun for ever in boost.iostreams' gzip close() on a failed write (100 % CPU, no exit on SIGTERM): the
+    symlinks below make that old path fail too, so the old code times out here."""
+    records = sorted(glob.glob(str(smoke_results / "runs" / "uniaxial_compression" / "*.h5")))
+    reference_path = min(records, key=lambda p: _series(p)[1]["steps"])
+    reference, attrs = _series(reference_path)
+    params = attrs["params"] if isinstance(attrs["params"], str) else json.dumps(attrs["params"])
+    out = str(tmp_path / "full_disk.h5")
+    for name in (".checkpoint.tmp", ".checkpoint.save.yade.gz"):
+        os.symlink("/dev/full", out + name)
+    done = subprocess.run([YADE, "-n", "-j1", "-x", SCRIPT, "--packing", attrs["packing_file"], "--params", params,
+                           "--out", out, "--checkpoint-minutes", str(EVERY_MINUTES)], cwd=ROOT,
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=300)
+    assert done.returncode == 0, done.stdout[-3000:]
+    assert re.search(r"checkpoint at step \d+ not written \(.*No space left on device", done.stdout), done.stdout[-3000:]
+    ran, _ = _series(out)
+    np.testing.assert_array_equal(ran["bonds_intact"], reference["bonds_intact"])
+    np.testing.assert_allclose(ran["stress_axial"], reference["stress_axial"], rtol=0, atol=0)

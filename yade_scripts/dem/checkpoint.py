@@ -21,7 +21,7 @@ def package_sources():
 class Checkpoint:
     """Saves a run every `every_minutes` of wall time; a restarted run continues from the last save.
 
-    One file beside the record, `<out>.checkpoint`: a pickle of the YADE scene (O.save, binary), the
+    One file beside the record, `<out>.checkpoint`: a pickle of the YADE scene (O.sceneToString, binary), the
     scene script's Python-side state (`objects`) and a fingerprint of everything that defines the run
     (params, the input files' contents, the scene script and this package, YADE's version). It is
     written to `<out>.checkpoint.tmp` and renamed, so a kill while saving keeps the previous one
@@ -75,11 +75,7 @@ class Checkpoint:
         if saved.get("fingerprint") != self.fingerprint:
             log(f"checkpoint {self.path} is from another run (params, inputs or code differ): starting from step 0")
             return 0
-        scene = self.path + ".load.yade.gz"
-        with open(scene, "wb") as f:
-            f.write(saved["scene"])
-        O.load(scene)
-        os.remove(scene)
+        O.stringToScene(saved["scene"])   # YADE's binary archive, as save() took it
         for name, state in saved["objects"].items():
             obj = self.objects[name]
             if isinstance(obj, dict):
@@ -96,35 +92,48 @@ class Checkpoint:
         return O.iter
 
     def save(self):
+        """Write the checkpoint; on a write error (disk full, quota, file-size limit) log it, keep the previous
+        checkpoint and return False.
+
+        The scene is taken in memory (O.sceneToString: YADE's binary archive), not through O.save(<file>.yade.gz):
+        boost.iostreams' gzip and bzip2 filters (1.74, YADE 2023.02a) spin for ever in close() when a write to the
+        file fails, so a full disk hung the save at 100 % CPU instead of failing. Python's own file writes raise.
+        """
         import pickle
-        scene = self.path + ".save.yade.gz"
-        O.save(scene)
-        with open(scene, "rb") as f:
-            blob = {"fingerprint": self.fingerprint, "step": O.iter, "time": O.time, "scene": f.read(),
-                    "wall_seconds": self.wall_seconds(),
-                    "objects": {name: dict(obj) if isinstance(obj, dict) else
-                                obj.checkpoint_state() if hasattr(obj, "checkpoint_state") else dict(obj.__dict__)
-                                for name, obj in self.objects.items()}}
-        os.remove(scene)
+        started = time.time()
+        blob = {"fingerprint": self.fingerprint, "step": O.iter, "time": O.time, "scene": O.sceneToString(),
+                "wall_seconds": self.wall_seconds(),
+                "objects": {name: dict(obj) if isinstance(obj, dict) else
+                            obj.checkpoint_state() if hasattr(obj, "checkpoint_state") else dict(obj.__dict__)
+                            for name, obj in self.objects.items()}}
         tmp = self.path + ".tmp"
-        with open(tmp, "wb") as f:
-            pickle.dump(blob, f, protocol=pickle.HIGHEST_PROTOCOL)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, self.path)
+        try:
+            with open(tmp, "wb") as f:
+                pickle.dump(blob, f, protocol=pickle.HIGHEST_PROTOCOL)
+                f.flush()
+                os.fsync(f.fileno())
+            os.replace(tmp, self.path)
+        except OSError as e:
+            if os.path.exists(tmp):
+                os.remove(tmp)
+            self.last_save = time.time()
+            log(f"checkpoint at step {O.iter} not written ({e}); the previous one, if any, is kept")
+            return False
         self.last_save = time.time()
         self.saves += 1
-        log(f"checkpoint at step {O.iter}: {self.path}")
+        log(f"checkpoint at step {O.iter}: {self.path} ({time.time() - started:.2f} s, "
+            f"{os.path.getsize(self.path) / 1e6:.1f} MB)")
+        return True
 
     def at_chunk_end(self):
         """Called by run_until between chunks: save if due; after a deferred signal, save and exit."""
         if not self.enabled:
             return
         signum = _signals["pending"]
-        if signum is not None or time.time() - self.last_save >= self.every:
-            self.save()
+        saved = self.save() if signum is not None or time.time() - self.last_save >= self.every else None
         if signum is not None:
-            log(f"signal {signum}: stopped at step {O.iter} after the checkpoint, without writing a record")
+            log(f"signal {signum}: stopped at step {O.iter} " + ("after the checkpoint" if saved else
+                "without a new checkpoint (the previous one, if any, is kept)") + ", without writing a record")
             os._exit(128 + signum)
 
     def wall_seconds(self):
