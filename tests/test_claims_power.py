@@ -112,3 +112,11 @@ def test_price_counts_the_seeds_already_measured():
     assert row.extra_runs == 5 + 7
     assert row.core_h_default == pytest.approx(5 * 0.5 + 7 * 1.0)
     assert math.isnan(row.core_h_study) and "no cost model" not in row.note
+
+
+def test_draws_of_a_seed_weighted_fit_have_one_band_per_value():
+    d = Decision("slopes", [0.1, 0.2], [0.15, 0.1], "0 outside", lambda v, b: "undecided (x)", basis="points",
+                 points=4, dof=2, t_based=False)
+    values, bands = power.draw(d, 8, 5, np.random.default_rng(0))
+    assert values.shape == bands.shape == (5, 2)
+    np.testing.assert_allclose(bands[0], power.expected_bands(d, 8))

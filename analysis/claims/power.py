@@ -78,35 +78,31 @@ def se_ratio(decision, n):
     return math.sqrt(variance(np.linspace(-1.0, 1.0, n)) / variance(u0))
 
 
+def standard_errors(decision, n):
+    """(standard error of each value, the band's quantile, the dof of its scatter or None) under design `n`: for
+    seeds the mean of n seeds (sd / sqrt(n), t with n - 1 dof); for points the fit's (se_ratio) with its own t or,
+    seed-weighted, normal quantile."""
+    shrinking = decision.bands - decision.floors
+    if decision.basis == "seeds":
+        return shrinking / SEED_SD_FACTOR / math.sqrt(n), _t(n - 1), n - 1
+    if not decision.t_based:
+        return shrinking / Q * se_ratio(decision, n), Q, None
+    dof = n - _params(decision)
+    return shrinking / _t(decision.dof) * se_ratio(decision, n), _t(dof), dof
+
+
 def draw(decision, n, draws, rng):
     """`draws` (values, bands) pairs that design `n` would measure if today's values were true."""
-    v = decision.values[None, :]
-    shrinking = (decision.bands - decision.floors)[None, :]
-    floors = decision.floors[None, :]
-    z = rng.standard_normal((draws, v.shape[1]))
-    if decision.basis == "seeds":
-        sd = shrinking / SEED_SD_FACTOR
-        s = sd * np.sqrt(rng.chisquare(n - 1, (draws, v.shape[1])) / (n - 1))
-        return v + sd / math.sqrt(n) * z, _t(n - 1) * s / math.sqrt(n) + floors
-    n0, dof0 = decision.points, decision.dof
-    q0 = _t(dof0) if decision.t_based else Q
-    se = shrinking / q0 * se_ratio(decision, n)
-    dof = n - _params(decision)
-    if decision.t_based:
-        half = _t(dof) * se * np.sqrt(rng.chisquare(dof, (draws, v.shape[1])) / dof)
-    else:
-        half = Q * se * np.ones_like(z)
-    return v + se * z, half + floors
+    se, q, dof = standard_errors(decision, n)
+    z = rng.standard_normal((draws, len(decision.values)))
+    scatter = np.ones(z.shape) if dof is None else np.sqrt(rng.chisquare(dof, z.shape) / dof)
+    return decision.values + se * z, q * se * scatter + decision.floors
 
 
 def expected_bands(decision, n):
     """The bands design `n` gives at today's values and scatter (no draw)."""
-    shrinking = decision.bands - decision.floors
-    if decision.basis == "seeds":
-        return _t(n - 1) * shrinking / SEED_SD_FACTOR / math.sqrt(n) + decision.floors
-    q0 = _t(decision.dof) if decision.t_based else Q
-    q = _t(n - _params(decision)) if decision.t_based else Q
-    return q * shrinking / q0 * se_ratio(decision, n) + decision.floors
+    se, q, _ = standard_errors(decision, n)
+    return q * se + decision.floors
 
 
 def power(decision, n, draws=DRAWS, rng=None):
