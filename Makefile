@@ -18,7 +18,7 @@ CALIBRATION ?= config/calibration_identify.yaml config/calibration_sandstone.yam
 DEBIAN_PACKAGES := $(shell grep -v '^#' container/debian-packages.txt)
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: help study test bench tables ladder uncertainty engine calibrate estimate estimate-check lint install clean-runs
+.PHONY: help study test test-fast report bench tables ladder uncertainty engine calibrate estimate estimate-check lint install clean-runs
 
 help:  ## this list
 	@grep -E '^[a-z][a-z-]*:.*## ' $(MAKEFILE_LIST) | sed -E 's/^([a-z-]+):.*## /\1\t/' | awk -F'\t' '{printf "  make %-22s %s\n", $$1, $$2}'
@@ -36,6 +36,13 @@ install: $(VENV)/.installed $(VENV_GL)/.installed .debian-installed  ## Debian's
 	@yade --version 2>/dev/null | head -1 || (echo "yade not runnable after install" && exit 1)
 	@touch $@
 
+# Debian's chromium opens the HTML report in tests/test_report.py (the test suite's only use of it, so not in the
+# study's package list or the container)
+.chromium-installed:
+	@command -v chromium >/dev/null 2>&1 || { echo "installing Debian's chromium (the report's browser test)"; \
+	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends chromium; }
+	@touch $@
+
 $(VENV)/.installed: requirements.txt | .debian-installed
 	@test -x $(VENV)/bin/python || $(PYTHON) -m venv $(VENV)
 	$(VENV)/bin/pip install -q --disable-pip-version-check -r requirements.txt
@@ -49,8 +56,12 @@ $(VENV_GL)/.installed: requirements-calibration.txt | .debian-installed
 study: install  ## the whole default (laptop-scale) study: every scene, table and figure (CONFIG=... for another)
 	$(SNAKEMAKE) --profile profiles/default --configfile $(CONFIG) --cores $(CORES)
 
-test: install  ## the test suite: real YADE, real Slurm (about 20 min)
+test: install .chromium-installed  ## the test suite: real YADE, real Slurm, the report in a real browser (about 20 min)
 	$(VENV)/bin/python -m pytest tests -v -ra
+
+# The tests that run no engine, no Snakemake and no Slurm (pytest.ini's markers): the venv alone
+test-fast: $(VENV)/.installed  ## the tests that need neither YADE, ESyS, GenGeo, Snakemake nor Slurm (a few minutes)
+	$(VENV)/bin/python -m pytest tests -q -m "not engine and not workflow and not slurm and not study_size"
 
 bench: install  ## speed figures: throughput, YADE against ESyS, profile, checkpoint sizes, threads (prints, asserts nothing)
 	$(VENV)/bin/python analysis/cost/benchmark.py --config $(CONFIG)
@@ -78,7 +89,13 @@ calibrate: install  ## micro parameters from macro targets (GrainLearning)
 
 # Rebuild every table and figure from finished records only (no simulation is rerun).
 tables: install  ## every table and figure again from finished records (no simulation)
-	$(SNAKEMAKE) --profile profiles/default --configfile $(CONFIG) --cores $(CORES) tables
+	$(SNAKEMAKE) --profile profiles/default --configfile $(CONFIG) --cores $(CORES) tables --config tables_only=True
+
+# Snakemake's HTML report of a finished study (front text report/workflow.rst, each flagged table and figure with its
+# caption, report/report.css); nothing is rerun, a missing table is an error
+REPORT ?= results/report.html
+report: install  ## the HTML report of a finished study: every table and figure with its caption, the claims summary first (REPORT=results/report.html)
+	$(SNAKEMAKE) --profile profiles/default --configfile $(CONFIG) --report $(REPORT) --report-stylesheet report/report.css
 
 # Planned jobs, core-hours and memory per rule before a cluster run: make estimate CONFIG=config/paper.yaml
 estimate: install  ## planned jobs, core-hours and memory per rule (CONFIG=config/paper.yaml for the study's scale)

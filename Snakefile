@@ -1,7 +1,7 @@
 # Brittle fracture with YADE: a reproduction of Klejment (2020), see README.md.
 #
 #   snakemake --profile profiles/default                 the whole default (laptop-scale) study
-#   snakemake --profile profiles/default tables          tables and figures from finished records only
+#   snakemake --profile profiles/default tables --config tables_only=True   tables and figures from finished records only
 #   snakemake --configfile config/smoke.yaml ...         the tiny scenario the integration tests run
 
 from snakemake.utils import min_version
@@ -22,7 +22,7 @@ if config.get("container", {}).get("image"):
     container: config["container"]["image"]
 
 
-report: "report/workflow.rst"  # `snakemake --report report.html`: tables and figures flagged report() in rules/
+report: "report/workflow.rst"  # `make report`: results/report.html, every table and figure flagged report() in rules/
 
 
 include: "rules/common.smk"
@@ -38,9 +38,9 @@ include: "rules/audit.smk"
 include: "rules/stability.smk"
 include: "rules/radius_ratio.smk"
 include: "rules/engine_comparison.smk"
-include: "rules/sample_size.smk"  # issue 21 item 4 (uses the ESyS rule above); `snakemake sample_size`
+include: "rules/sample_size.smk"  # the headline at the study's resolution (uses the ESyS rule above); `snakemake sample_size`
 include: "rules/calibration.smk"
-include: "rules/calving_cohesion.smk"  # issue 22 item 2: the ice cohesion of the design goals; `snakemake calving_cohesion`
+include: "rules/calving_cohesion.smk"  # the ice cohesion of the design goals; `snakemake calving_cohesion`
 
 
 rule all:
@@ -64,13 +64,14 @@ rule calibrate:
     # `snakemake calibrate`: every calibration of config `calibration:` (README "Calibration", docs/calibration.md), e.g.
     # --configfile config/calibration_identify.yaml; not in the default target.
     input:
-        calibration_targets(),
+        calibration_targets,
 
 
 rule tables:
-    # Rebuilds every table and figure from the records on disk; a missing record is an error, not a rerun: with this
-    # target the rule files define no rule that packs or simulates (TABLES_ONLY, rules/common.smk).
+    # Rebuilds every table and figure from the records on disk; a missing record is an error, not a rerun: with
+    # `--config tables_only=True` (make tables) the rule files define no rule that packs or simulates (rules/common.smk).
     input:
+        tables_only_required,
         study_targets(config),
         claims.outputs(config),
         audit.outputs(config),

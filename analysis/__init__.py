@@ -21,7 +21,7 @@ Across scenes:
     stability_tables, energy_balance   the stability sweep; where the walls' work went
     study_settings_audit         the study's own time steps against its bound
     claims_change                every verdict through the project's stages (model changes, new tests)
-    calibration, calibration_spec, calibration_gl   calibration: records side, shared definitions, GrainLearning side
+    calibration, calibration_gl  calibration: records side, GrainLearning side (shared definitions: plan/calibration_spec.py)
 What runs YADE or ESyS-Particle itself to measure cost (benchmarks, the cost estimate, the leave-out measurement) is
 in analysis/cost/; which runs exist and their parameters, in plan/.
 """

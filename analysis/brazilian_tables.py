@@ -1,7 +1,8 @@
 """Brazilian disc test: scaling table, claims and figures (study Section 4.3, Figs. 17, 19-23).
 
     python -m analysis.brazilian_tables --records results/runs/brazilian/*.h5 \
-        --tables results/tables --figures results/figures [--scatter results/tables/seed_scatter.csv]
+        --tables results/tables --figures results/figures [--scatter results/tables/seed_scatter.csv] \
+        --provenance '{"engine_model": "esys", "tier": "laptop"}'
 
 Writes brazilian_scaling.{csv,md} (one row per Rmin), brazilian_claims.{csv,md} (analysis/claims/brazilian.py;
 --tier NAME=CSV adds a further tier's verdicts) and the figures brazilian_load_displacement.png (Fig. 19),
@@ -22,8 +23,9 @@ from matplotlib.collections import EllipseCollection  # noqa: E402
 
 from analysis import brazilian  # noqa: E402
 from analysis.claims import brazilian as brazilian_claims, record  # noqa: E402
+from analysis.claim_stats import ALTERNATIVE_EXPONENTS, curvature  # noqa: E402
 from analysis.uncertainty import SeedScatter  # noqa: E402
-from analysis.tables import save_figure, table_parser, tiers, write_table  # noqa: E402
+from analysis.tables import provenance, save_figure, table_parser, tiers, write_table  # noqa: E402
 
 FIGURES = {"load": "brazilian_load_displacement.png", "bonds": "brazilian_broken_bonds.png",
            "energies": "brazilian_energies.png", "gamma": "brazilian_gamma.png",
@@ -78,25 +80,83 @@ def plot_energies(rows, path):
     save_figure(fig, path)
 
 
-def plot_scaling(table, path):
+def seed_sds(frame, quantity, scatter):
+    """Each run's seed sd of `quantity` (its own seeds, else its value x the pooled relative sd), as the claims read
+    it; None unless every run has one (then the curvature test is unweighted too)."""
+    sd = np.array([scatter.sd(brazilian_claims.SCENE, quantity, run, value)
+                   for run, value in zip(frame.run_id, frame[quantity])], float)
+    return sd if len(sd) and np.all(np.isfinite(sd)) else None
+
+
+def curvature_curves(x, y, sigma, xs):
+    """The curves the curvature test compares, on the abscissae `xs`: the quadratic it fits (a + b u + c u^2, u
+    affine in x: the same curve as a quadratic in x; key 'quadratic') and y = a + b x^p for p in
+    claim_stats.ALTERNATIVE_EXPONENTS (key p), each weighted by 1/sigma as the test is (a point of sd 0 left out, as
+    there). {} below the test's 4 points."""
+    if sigma is not None:
+        x, y, sigma = x[sigma > 0], y[sigma > 0], sigma[sigma > 0]
+    if len(x) < 4 or np.ptp(x) == 0:
+        return {}
+    w = np.ones_like(y) if sigma is None else 1.0 / sigma
+    curves = {"quadratic": np.polyval(np.polyfit(x, y, 2, w=w), xs)}
+    if np.all(x > 0):
+        for p in ALTERNATIVE_EXPONENTS:
+            design = np.column_stack([np.ones_like(x), x ** p])
+            beta, *_ = np.linalg.lstsq(design * w[:, None], y * w, rcond=None)
+            curves[p] = beta[0] + beta[1] * xs ** p
+    return curves
+
+
+def plot_scaling(table, scatter, path):
+    """Fig. 23 as the verdicts read it: Pmax on 1/Rmin and Epot(d_c) on Rmax/Rmin with the curvature test's
+    quadratic and the power laws it must be told from; d_c with its relative spread against the 'weak' bound. Error
+    bars: 1 seed sd of each run (the seed-scatter table)."""
     ok = table[table.status == "ok"].sort_values("rmax_over_rmin")
-    fig, axes = plt.subplots(1, 3, figsize=(13, 4))
-    g = ok.rmax_over_rmin.values
-    for ax, column, name, scale in zip(axes, ("Pmax_N", "d_c_m", "Epot_dc_J"),
-                                       ("Pmax (kN)", "d_c (mm)", "Epot at d_c (J)"), (1e-3, MM, 1.0)):
-        y = ok[column].values
-        ax.plot(g, y * scale, "o", color="C0")
-        # Rmax is fixed, so 1/Rmin = (Rmax/Rmin)/Rmax: a line in 1/Rmin is a line in Rmax/Rmin.
-        slope, intercept, r2 = brazilian.linear_fit(g, y)
-        if np.isfinite(slope):
-            xs = np.linspace(g.min(), g.max(), 20)
-            ax.plot(xs, (slope * xs + intercept) * scale, "-", color="C1", label=f"linear fit, R^2 = {r2:.3f}")
-            ax.legend(fontsize=8)
-        ax.set_xlabel("Rmax / Rmin")
-        ax.set_ylabel(name)
-        ax.set_ylim(0, 1.15 * np.max(y * scale) if len(y) else 1)  # from zero: the size of any trend shows
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.6))
+    rmax = ok.rmax_m.unique()
+    top_axis = len(rmax) == 1 and len(ok)  # Rmax fixed: 1/Rmin = (Rmax/Rmin) / Rmax, read on the top axis
+    if top_axis:
+        axes[0].secondary_xaxis("top", functions=(lambda u: u * rmax[0] * MM, lambda g: g / (rmax[0] * MM))) \
+            .set_xlabel(f"Rmax / Rmin (Rmax {rmax[0] * MM:g} mm)", fontsize=8)
+    panels = (("Pmax_N", 1.0 / ok.rmin_m.to_numpy(), "1/Rmin (1/mm)", 1e-3, "Pmax (kN)", 1e-3, "1/Rmin"),
+              ("d_c_m", ok.rmax_over_rmin.to_numpy(), "Rmax / Rmin", 1.0, "d_c (mm)", MM, None),
+              ("Epot_dc_J", ok.rmax_over_rmin.to_numpy(), "Rmax / Rmin", 1.0, "Epot at d_c (J)", 1.0, "Rmax/Rmin"))
+    for ax, (column, x, xlabel, xscale, ylabel, yscale, x_name) in zip(axes, panels):
+        y = ok[column].to_numpy(float)
+        sigma = seed_sds(ok, column, scatter)
+        ax.errorbar(x * xscale, y * yscale, yerr=None if sigma is None else sigma * yscale, fmt="o", color="k",
+                    ms=5, capsize=3, zorder=3,
+                    label="ours, error bars 1 seed sd" if sigma is not None else "ours (no seed scatter measured)")
+        top = np.nanmax((y + (0 if sigma is None else sigma)) * yscale) if len(y) else 1.0
+        if x_name is not None:
+            xs = np.linspace(x.min(), x.max(), 100) if len(x) else x
+            for (key, curve), style in zip(curvature_curves(x, y, sigma, xs).items(),
+                                           (("C3", "-"), ("C0", "--"), ("C2", ":"))):
+                name = ("y = a + b u + c u^2 (the test's fit)" if key == "quadratic"
+                        else f"y = a + b ({x_name})^{key:g}")
+                ax.plot(xs * xscale, curve * yscale, color=style[0], ls=style[1], lw=1.4, label=name)
+                top = max(top, np.nanmax(curve * yscale))
+            curv = curvature(x, y, sigma)
+            verdict = (f"c/|b| {curv.c:+.3f} (95 %: {curv.lo:+.3f} to {curv.hi:+.3f}); c/|b| of "
+                       + ", of ".join(f"x^{p:g}: {v:+.3f}" for p, v in curv.alternatives.items())
+                       if np.isfinite(curv.c) else "curvature test: fewer than 4 runs")
+            ax.set_title(f"{ylabel.split(' (')[0]} on {x_name}: curvature test\n{verdict}", fontsize=8,
+                         pad=22 if ax is axes[0] and top_axis else 6)
+        elif len(y):
+            spread = brazilian.relative_spread(y)
+            for v in (y.min(), y.max()):
+                ax.axhline(v * yscale, color="0.5", ls=":", lw=0.8)
+            ax.set_title(f"d_c on Rmax/Rmin: relative spread (max - min)/mean {spread:.3f}\n"
+                         f"(weak if <= {brazilian_claims.WEAK_DC:g} and below Pmax's)", fontsize=8)
+        else:
+            ax.set_title("d_c on Rmax/Rmin: no stable run", fontsize=8)
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(ylabel)
+        ax.set_ylim(0, 1.15 * top)  # from zero: the size of any trend shows
         ax.grid(alpha=0.3)
-    axes[0].set_title("Pmax (linear in Rmax/Rmin = linear in 1/Rmin at fixed Rmax)", fontsize=8)
+        ax.legend(fontsize=7, loc="best")
+    fig.suptitle("Brazilian disc: Pmax, d_c and Epot(d_c) against the particle size (Fig. 23)", fontsize=11)
+    fig.tight_layout()
     save_figure(fig, path)
 
 
@@ -166,23 +226,26 @@ def main():
     parser.add_argument("--ladder", default=None,
                         help="error_vs_runtime.csv (analysis/error_vs_runtime.py); absent or missing: none")
     a = parser.parse_args()
+    made_with = provenance(a)
     scatter = SeedScatter.from_csv(a.scatter)
     rows = sorted((brazilian.analyse(p) for p in a.records), key=lambda r: r["rmax_over_rmin"])
     table = pd.DataFrame([{k: r[k] for k in SCALING_COLUMNS} for r in rows])
-    write_table(table, os.path.join(a.tables, "brazilian_scaling.csv"), os.path.join(a.tables, "brazilian_scaling.md"))
+    write_table(table, os.path.join(a.tables, "brazilian_scaling.csv"), os.path.join(a.tables, "brazilian_scaling.md"),
+                provenance=made_with)
     figures = {k: os.path.join(a.figures, v) for k, v in FIGURES.items()}
     claims = brazilian_claims.claims(rows, {k: os.path.basename(v) for k, v in figures.items()}, scatter=scatter)
     resolution = ladder_text(a.ladder)
     if resolution:  # said at the end of every claim's note (it is not in the bands)
         claims = [dataclasses.replace(c, note=f"{c.note}; {resolution}") for c in claims]
-    claims_table = record.write(claims, os.path.join(a.tables, "brazilian_claims.csv"), TITLE, tiers=tiers(a.tier))
+    claims_table = record.write(claims, os.path.join(a.tables, "brazilian_claims.csv"), TITLE, tiers=tiers(a.tier),
+                                provenance=made_with)
     ok = [r for r in rows if r["status"] == "ok"]
     plot_series(ok, "load", "load P on the upper plate (kN)", figures["load"], 1e-3, "load vs displacement (Fig. 19)")
     plot_series(ok, "bonds_broken", "broken bonds", figures["bonds"], 1.0, "broken bonds vs displacement (Fig. 20)")
     plot_energies(ok, figures["energies"])
     plot_series(ok, "Gamma", "Gamma = W - (Ekin + Epot) (J)", figures["gamma"], 1.0,
                 "work of the load not stored as kinetic or potential energy (Fig. 22)")
-    plot_scaling(table, figures["scaling"])
+    plot_scaling(table, scatter, figures["scaling"])
     plot_discs(ok, figures["disc"])
     for r in rows:
         print(f"{r['run_id']}: {r['particles']} particles, Pmax {r['Pmax_N']:.4g} N, d_c {r['d_c_m']:.4g} m, "

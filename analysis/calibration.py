@@ -9,7 +9,7 @@
     python -m analysis.calibration table --spec SPEC --targets T --posterior P --iterations I --verify O --csv C --md M
 
 GrainLearning's own steps (proposals, weights, the stop rule) are analysis/calibration_gl.py (.venv-gl). The macro
-values are the scenes' own (analysis/uniaxial.py, analysis/brazilian.py; analysis/calibration_spec.py lists them).
+values are the scenes' own (analysis/uniaxial.py, analysis/brazilian.py; plan/calibration_spec.py lists them).
 Definitions:
 - pre-flight: a sample is a parameter set like any other: its micro parameters in the ranges of a parameter-set row
   (plan.uniaxial_compression.PARAMETER_SET_RANGES, here in SI) and dt = dt_fraction x min(Eq. 21, P-wave) of its material on the
@@ -31,7 +31,8 @@ import re
 import numpy as np
 import pandas as pd
 
-from analysis.calibration_spec import MATERIAL, TARGET_COLUMNS, TARGET_SCENES, calibrated
+from analysis.tables import add_provenance_argument, check_records, write_table
+from plan.calibration_spec import MATERIAL, TARGET_COLUMNS, TARGET_SCENES, calibrated
 
 RANGES = {"density": (0.0, None), "young_Pa": (0.0, None), "poisson": (-1.0, 0.5), "cohesion_Pa": (0.0, None),
           "tan_angle": (None, None)}  # plan.uniaxial_compression.PARAMETER_SET_RANGES in SI: (lo exclusive, hi inclusive)
@@ -284,6 +285,8 @@ def main(argv=None):
         if name == "collect":
             p.add_argument("--samples")
             p.add_argument("--records", nargs="*", default=[])
+        if name in ("collect", "table"):  # the records' model is checked where they are read, stamped on the table
+            add_provenance_argument(p)
         if name == "targets":
             p.add_argument("--truth")
         if name == "posterior":
@@ -296,6 +299,7 @@ def main(argv=None):
         frame.to_csv(args.out, index=False)
         print(f"{len(frame)} samples, {(frame.preflight != 'ok').sum()} refused by the pre-flight")
     elif args.command == "collect":
+        check_records(args.records, args.provenance)
         frame = collect(spec, args.records, pd.read_csv(args.samples) if args.samples else None)
         frame.to_csv(args.out, index=False)
         print(frame[["sample", "status"] + list(spec["targets"])].to_string())
@@ -312,10 +316,9 @@ def main(argv=None):
     elif args.command == "verify-samples":
         verify_samples(spec, pd.read_csv(args.posterior)).to_csv(args.out, index=False)
     else:
-        from analysis.tables import write_table
         frame = table(spec, pd.read_csv(args.targets), pd.read_csv(args.posterior), pd.read_csv(args.verify),
                       pd.read_csv(args.iterations))
-        write_table(frame, args.csv, args.md)
+        write_table(frame, args.csv, args.md, provenance=args.provenance)
         print(frame.to_string())
 
 

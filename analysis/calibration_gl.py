@@ -37,7 +37,7 @@ from grainlearning.dynamic_systems import DynamicSystem
 from grainlearning.iterative_bayesian_filter import IterativeBayesianFilter
 from grainlearning.sampling import GaussianMixtureModel, generate_params_qmc
 
-from analysis.calibration_spec import calibrated
+from plan.calibration_spec import calibrated
 
 FAR = 1.0e6  # a valueless sample's distance from the target, in target uncertainties
 # The sigma rule counts only if the most probable sample is within MATCH stated uncertainties of every target: sigma

@@ -1,7 +1,8 @@
-"""The ice cohesion from the study's three design goals (Section 5.2; issue 22 item 2; docs/calving_cohesion.md).
+"""The ice cohesion from the study's three design goals (Section 5.2; docs/calving_cohesion.md).
 
     python -m analysis.calving_cohesion --records results/runs/calving_cohesion/*.h5 \
-        --out results/tables/calving_cohesion.csv [--md results/tables/calving_cohesion.md]
+        --out results/tables/calving_cohesion.csv [--md results/tables/calving_cohesion.md] \
+        --provenance '{"engine_model": "esys", "tier": "laptop"}'
 
 One row per record (scenario x cohesion, rule calving_cohesion_run): the goals as the calving claims judge them
 (analysis/claims/calving.py, whose thresholds are imported here), with band zero (one seed, no scatter):
@@ -24,7 +25,7 @@ import pandas as pd
 
 from analysis.claims.calving import KEPT_FRACTION, MIN_PIECES, PIECE_SHARE, breaks_into_pieces
 from analysis.records import read_record
-from analysis.tables import write_table
+from analysis.tables import add_provenance_argument, provenance, write_table
 
 # The study's 1e3 Pa (Table 13, in its g/1000 units) under the similarity of docs/calving.md (C x 1000).
 STUDY_COHESION_PA = 1.0e6
@@ -161,11 +162,13 @@ def main(argv=None):
     parser.add_argument("--records", nargs="+", required=True, help="HDF5 records of rule calving_cohesion_run")
     parser.add_argument("--out", required=True, help="the CSV table")
     parser.add_argument("--md", help="the Markdown table (default: --out with .md)")
+    add_provenance_argument(parser)
     args = parser.parse_args(argv)
+    made_with = provenance(args)
     rows = [goals_row(read_record(path).attrs) for path in args.records]
     frame, choice = table(rows)
     md = args.md or os.path.splitext(args.out)[0] + ".md"
-    write_table(frame, args.out, md, float_format=FLOAT_FORMAT, markdown=markdown(frame, choice))
+    write_table(frame, args.out, md, float_format=FLOAT_FORMAT, markdown=markdown(frame, choice), provenance=made_with)
     print(choice["note"])
 
 

@@ -2,7 +2,8 @@
 
     python -m analysis.calving_tables --records results/runs/calving/*.h5 --reference reference \
         --tables results/tables --figures results/figures [--main-event-fraction 0.25] [--onset-fraction 0.2] \
-        [--scatter results/tables/seed_scatter.csv] [--ladder results/tables/error_vs_runtime.csv]
+        [--scatter results/tables/seed_scatter.csv] [--ladder results/tables/error_vs_runtime.csv] \
+        --provenance '{"engine_model": "esys", "tier": "laptop"}'
 
 Writes calving_receivers.{csv,md} (per scenario and receiver: acceleration range, main event window,
 impact time, ours in SI and mapped to the study's units, the study's values beside), calving_impact.{csv,md}
@@ -31,7 +32,7 @@ from matplotlib.collections import EllipseCollection  # noqa: E402
 from analysis import calving  # noqa: E402
 from analysis.claims import record  # noqa: E402
 from analysis.records import read_record  # noqa: E402
-from analysis.tables import save_figure, table_parser, tiers, write_table  # noqa: E402
+from analysis.tables import provenance, save_figure, table_parser, tiers, write_table  # noqa: E402
 from analysis.uncertainty import SeedScatter  # noqa: E402
 
 MM = calving.MM
@@ -162,28 +163,31 @@ def seismogram_figure(rec, summary, path):
     water = [r for r in rcv if r["medium"] == "water"]
     ice = [r for r in rcv if r["medium"] == "ice"]
     n = max(len(water), len(ice))
-    fig, axes = plt.subplots(n, 2, figsize=(12, 1.8 * n), sharex=True, squeeze=False)
+    # one acceleration scale for every panel (sharey): the receivers' amplitudes compare by eye
+    fig, axes = plt.subplots(n, 2, figsize=(12, 1.8 * n), sharex=True, sharey=True, squeeze=False)
     for col, group in enumerate((water, ice)):
         for k in range(n):
             ax = axes[k, col]
             if k >= len(group):
                 ax.axis("off")
                 continue
+            if k == len(group) - 1:  # the column's last panel: its time axis labelled
+                ax.xaxis.set_tick_params(labelbottom=True)
             r = group[k]
             t, axx, ayy, azz = calving.receiver_series(rec, r["medium"], r["name"])
-            ax.plot(t, axx * MM, lw=0.6, label="a_x")
-            ax.plot(t, ayy * MM, lw=0.6, label="a_y")
-            ax.plot(t, azz * MM, lw=0.6, label="a_z")
+            ax.plot(t, axx, lw=0.6, label="a_x")
+            ax.plot(t, ayy, lw=0.6, label="a_y")
+            ax.plot(t, azz, lw=0.6, label="a_z")
             for tt, style in ((summary["t_crack"], ":"), (summary["t_impact"], "--")):
                 if math.isfinite(tt):
                     ax.axvline(tt, color="k", ls=style, lw=0.8)
-            ax.set_ylabel("mm/s$^2$")
+            ax.set_ylabel("a (m/s$^2$)")
             ax.set_title(f"{r['medium']} {r['name']} (x={r['x0']:.1f} m, y={r['y0']:.1f} m)", fontsize=8)
-            ax.ticklabel_format(axis="y", style="sci", scilimits=(0, 0))
+            ax.yaxis.set_tick_params(labelleft=True)
     axes[0, 0].legend(fontsize=7, loc="upper right")
-    for col in range(2):
-        axes[-1, col].set_xlabel("time after release (s); dotted: first bond break, dashed: first contact with water")
-    fig.suptitle(f"Receivers, {scenario_name(summary['height_m'], summary['volume_m3'])}")
+    fig.supxlabel("time after release (s); dotted: first bond break, dashed: first contact with water", fontsize=9)
+    fig.suptitle(f"Receivers, {scenario_name(summary['height_m'], summary['volume_m3'])}: acceleration "
+                 "(g = 9.81 m/s$^2$), all panels on one scale")
     fig.tight_layout()
     save_figure(fig, path)
 
@@ -211,7 +215,92 @@ def snapshot_figure(rec, summary, path):
         ax.set_aspect("equal")
         t = {"snapshot_release": 0.0, "snapshot_impact": summary["t_impact"]}.get(k, float("nan"))
         ax.set_title(f"{titles[k]}" + (f" (t = {t:.2f} s)" if math.isfinite(t) else ""), fontsize=9)
+        ax.set_xlabel("x, horizontal (m)")
+        ax.set_ylabel("y, vertical (m)")
     fig.suptitle(f"Calving, {scenario_name(summary['height_m'], summary['volume_m3'])}: ice white, water blue")
+    fig.tight_layout()
+    save_figure(fig, path)
+
+
+MARKERS = ("o", "^", "s", "D", "v", "P", "X")
+LINE_STYLES = ("-", "--", ":", "-.")
+
+
+def scenario_styles(frame):
+    """{scenario: (colour, marker, line style)}: the colour names the height, marker and line style the volume, so
+    no two scenarios (a height and a volume each) look alike."""
+    heights = sorted(frame.height_m.unique()) if len(frame) else []
+    volumes = sorted(frame.volume_m3.unique()) if len(frame) else []
+    palette = (plt.get_cmap("tab10")(np.arange(len(heights))) if len(heights) <= 10
+               else plt.get_cmap("viridis")(np.linspace(0, 0.9, len(heights))))
+    colour = {h: tuple(c) for h, c in zip(heights, palette)}
+    look = {v: (MARKERS[k % len(MARKERS)], LINE_STYLES[(k // len(MARKERS)) % len(LINE_STYLES)])
+            for k, v in enumerate(volumes)}
+    return {scen: (colour[h], *look[v]) for scen, h, v in
+            frame[["scenario", "height_m", "volume_m3"]].drop_duplicates().itertuples(index=False)}
+
+
+def style_legend(ax, frame, style, **kwargs):
+    """One legend entry per height (colour) and per volume (marker, line style), not one per scenario."""
+    handles = []
+    for h in sorted(frame.height_m.unique()):
+        scen = frame[frame.height_m == h].scenario.iloc[0]
+        handles.append(matplotlib.lines.Line2D([], [], color=style[scen][0], lw=2, label=f"h = {h:g} m"))
+    for v in sorted(frame.volume_m3.unique()):
+        scen = frame[frame.volume_m3 == v].scenario.iloc[0]
+        handles.append(matplotlib.lines.Line2D([], [], color="k", marker=style[scen][1], ls=style[scen][2], ms=4,
+                                               lw=0.8, label=f"V = {v:g} m3"))
+    ax.legend(handles=handles, fontsize=7, **kwargs)
+
+
+def attenuation_figure(water, style, path):
+    """Peak |a| of the water receivers against their distance from the first contact: surface receivers (R1-R3)
+    and deep ones (R4-R6) side by side on one scale, one line a scenario."""
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), sharex=True, sharey=True, squeeze=False)
+    for ax, group, name in zip(axes[0], (SURFACE, DEEP), ("surface receivers R1-R3", "deep receivers R4-R6")):
+        for scen, g in water.groupby("scenario", sort=False):
+            gg = g[g.receiver.isin(group)].sort_values("distance_m")
+            colour, marker, ls = style[scen]
+            ax.plot(gg.distance_m, gg.peak_abs, color=colour, marker=marker, ls=ls, ms=4, lw=0.9)
+        ax.set_yscale("log")
+        ax.set_xlabel("horizontal distance from the first contact (m)")
+        ax.set_title(name, fontsize=9)
+        ax.grid(alpha=0.3, which="both")
+    axes[0, 0].set_ylabel("peak |a| (m/s$^2$)")
+    if len(water):
+        style_legend(axes[0, 1], water, style, ncol=2)
+    fig.suptitle("Water receivers: attenuation with distance (g = 9.81 m/s$^2$)", fontsize=10)
+    fig.tight_layout()
+    save_figure(fig, path)
+
+
+def peaks_figure(water, study, path):
+    """Peak |a| of water R1 (surface) and R4 (deep) against the volume and the height, ours beside the study's
+    Table 14. The study ran under g = 9.81 mm/s^2 with 1/1000 of our E and cohesion: by the dynamic similarity of
+    analysis/calving.py its mm/s^2 are our m/s^2, so both rows share one scale."""
+    fig, axes = plt.subplots(2, 2, figsize=(10, 7), sharey=True)
+    rows = ((water.assign(peak=water.peak_abs), "ours (m/s$^2$, g = 9.81 m/s$^2$)"),
+            (study, "study, Table 14 (mm/s$^2$ under its g = 9.81 mm/s$^2$: our m/s$^2$ by similarity)"))
+    for row, (frame, who) in enumerate(rows):
+        for col, (over, by) in enumerate((("volume_m3", "height_m"), ("height_m", "volume_m3"))):
+            ax = axes[row, col]
+            values = sorted(frame[by].unique())
+            palette = plt.get_cmap("tab10")(np.arange(len(values)) % 10)
+            for (rc, b), g in frame.groupby(["receiver", by]):
+                if rc not in ("R1", "R4"):
+                    continue
+                g = g.sort_values(over)
+                ax.plot(g[over], g.peak, "o-" if rc == "R1" else "s--", ms=4, lw=0.9,
+                        color=palette[values.index(b)],
+                        label=f"{rc}, {by.split('_')[0]} = {b:g} {'m' if by == 'height_m' else 'm3'}")
+            ax.set_xlabel(over.replace("_m3", " (m3)").replace("_m", " (m)"))
+            ax.set_ylabel("peak |a| (m/s$^2$)" if row == 0 else "peak |a| (mm/s$^2$, study)")
+            ax.yaxis.set_tick_params(labelleft=True)
+            ax.set_yscale("log")
+            ax.set_title(who, fontsize=8)
+            ax.grid(alpha=0.3, which="both")
+            if ax.lines:
+                ax.legend(fontsize=6, ncol=2, title="R1 surface (o-), R4 deep (s--)", title_fontsize=6)
     fig.tight_layout()
     save_figure(fig, path)
 
@@ -219,44 +308,13 @@ def snapshot_figure(rec, summary, path):
 def summary_figures(metrics, summaries, table14, figures):
     ok = metrics[metrics.status == "ok"]
     water = ok[ok.medium == "water"]
-    # surface attenuation
-    fig, ax = plt.subplots(figsize=(6, 4))
-    for scen, g in water.groupby("scenario"):
-        g = g.set_index("receiver")
-        for group, style in ((SURFACE, "o-"), (DEEP, "s--")):
-            gg = g.loc[[r for r in group if r in g.index]].sort_values("distance_m")
-            ax.plot(gg.distance_m, gg.peak_abs * MM, style, ms=3, lw=0.8,
-                    label=scen if group == SURFACE else None)
-    ax.set_yscale("log")
-    ax.set_xlabel("horizontal distance from the first contact (m)")
-    ax.set_ylabel("peak |a| (mm/s$^2$)")
-    ax.set_title("Water receivers: surface R1-R3 (o-), deep R4-R6 (s--)")
-    ax.legend(fontsize=6, ncol=2)
-    save_figure(fig, os.path.join(figures, "calving_surface_attenuation.png"))
-    # peaks vs volume and height, ours and the study's
-    study = study_peaks(table14)
-    fig, axes = plt.subplots(2, 2, figsize=(10, 7))
-    for row, (frame, value, scale, who) in enumerate(((water.assign(peak=water.peak_abs * MM), "peak", 1, "ours"),
-                                                      (study, "peak", 1, "study (Table 14)"))):
-        for col, (over, by) in enumerate((("volume_m3", "height_m"), ("height_m", "volume_m3"))):
-            ax = axes[row, col]
-            for (rc, b), g in frame.groupby(["receiver", by]):
-                if rc not in ("R1", "R4"):
-                    continue
-                g = g.sort_values(over)
-                ax.plot(g[over], g[value] * scale, "o-" if rc == "R1" else "s--", ms=3, lw=0.8,
-                        label=f"{rc}, {by.split('_')[0]}={b:g}")
-            ax.set_xlabel(over.replace("_m3", " (m3)").replace("_m", " (m)"))
-            ax.set_ylabel("peak |a| (mm/s$^2$)")
-            ax.set_yscale("log")
-            ax.set_title(who, fontsize=9)
-            ax.legend(fontsize=6)
-    fig.tight_layout()
-    save_figure(fig, os.path.join(figures, "calving_peaks_vs_volume_height.png"))
+    style = scenario_styles(ok)
+    attenuation_figure(water, style, os.path.join(figures, "calving_surface_attenuation.png"))
+    peaks_figure(water, study_peaks(table14), os.path.join(figures, "calving_peaks_vs_volume_height.png"))
     # onset times
     fig, axes = plt.subplots(1, 2, figsize=(11, 4))
     for scen, g in water.groupby("scenario"):
-        axes[0].plot(g.distance_m, g.peak_after_trigger, "o", ms=3, label=scen)
+        axes[0].plot(g.distance_m, g.peak_after_trigger, style[scen][1], color=style[scen][0], ms=4, label=scen)
         for _, r in g.iterrows():
             axes[0].annotate(r.receiver, (r.distance_m, r.peak_after_trigger), fontsize=5)
     axes[0].set_xlabel("horizontal distance from the first contact (m)")
@@ -265,11 +323,13 @@ def summary_figures(metrics, summaries, table14, figures):
     ice = ok[ok.medium == "ice"]
     for scen, g in ice.groupby("scenario"):
         g = g.sort_values("distance_m")
-        axes[1].plot(g.distance_m, g.onset_after_trigger, "o-", ms=3, lw=0.8, label=scen)
+        colour, marker, ls = style[scen]
+        axes[1].plot(g.distance_m, g.onset_after_trigger, color=colour, marker=marker, ls=ls, ms=4, lw=0.8)
     axes[1].set_xlabel("distance behind the cliff edge (m)")
     axes[1].set_ylabel("onset after the first bond break (s)")
     axes[1].set_title("ice receivers")
-    axes[1].legend(fontsize=6)
+    if len(ice):
+        style_legend(axes[1], ice, style)
     fig.tight_layout()
     save_figure(fig, os.path.join(figures, "calving_onset_times.png"))
     # impact times
@@ -317,17 +377,20 @@ def main(argv=None):
     ap.add_argument("--scatter", help="seed-scatter table (analysis/uncertainty.py); absent or missing: none")
     ap.add_argument("--ladder", help="error_vs_runtime.csv (analysis/error_vs_runtime.py); absent or missing: none")
     a = ap.parse_args(argv)
+    made_with = provenance(a)
     table14 = pd.read_csv(os.path.join(a.reference, "table14_calving_water_receivers.csv"))
     table15 = pd.read_csv(os.path.join(a.reference, "table15_calving_glacier_receivers.csv"))
     records, summaries, metrics = load(a.records, a.main_event_fraction, a.onset_fraction)
     rec_table = receivers_table(metrics, table14, table15)
-    write_table(rec_table, os.path.join(a.tables, "calving_receivers.csv"), os.path.join(a.tables, "calving_receivers.md"))
+    write_table(rec_table, os.path.join(a.tables, "calving_receivers.csv"), os.path.join(a.tables, "calving_receivers.md"),
+                provenance=made_with)
     imp = impact_table(summaries)
-    write_table(imp, os.path.join(a.tables, "calving_impact.csv"), os.path.join(a.tables, "calving_impact.md"))
+    write_table(imp, os.path.join(a.tables, "calving_impact.csv"), os.path.join(a.tables, "calving_impact.md"),
+                provenance=made_with)
     claims = calving_claims.claims(metrics, summaries, table14, a.figures, SeedScatter.from_csv(a.scatter),
                                    read_ladder(a.ladder))
     cl = record.write(claims, os.path.join(a.tables, "calving_claims.csv"),
-                      "Glacier calving: the study's claims (Section 5.3)", tiers=tiers(a.tier))
+                      "Glacier calving: the study's claims (Section 5.3)", tiers=tiers(a.tier), provenance=made_with)
     for rec, (_, summary) in zip(records, summaries.iterrows()):
         seismogram_figure(rec, summary, os.path.join(a.figures, f"calving_seismograms_{summary['scenario']}.png"))
         snapshot_figure(rec, summary, os.path.join(a.figures, f"calving_snapshots_{summary['scenario']}.png"))

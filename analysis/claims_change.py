@@ -3,12 +3,12 @@ YADE's own conventions (engine_model yade), and now (the config's engine_model, 
 
     python -m analysis.claims_change --stage "grown packer=results/tables/grown_packer" \
         --stage "YADE model=results/tables/yade_model" --after results/tables --after-label "ESyS model" \
-        --tables results/tables
+        --tables results/tables --provenance '{"engine_model": "esys", "tier": "laptop"}'
 
 Each `--stage` folder holds the claims tables of a finished study as they were committed then (grown_packer/: the
-last run on the grown packings; yade_model/: the last run with engine_model yade, before issue 20; esys_model/: the
-last run on the study's model with the R^2- and count-based tests, before issue 21; planar_calving/: the last with the
-planar calving scene, before issue 22); `--after` the current ones. Rows
+last run on the grown packings; yade_model/: the last run with engine_model yade; esys_model/: the
+last run on the study's model with the R^2- and count-based tests, before the seed scatter; planar_calving/: the last with the
+planar calving scene; docs/history.md tells each stage); `--after` the current ones. Rows
 are matched by scene and claim text; a claim present on one side only is listed with an empty other side. `changed`
 compares the last stage with now (which way, see ORDER); `why` names, for a claim that moved, its cause: WHY[stage]
 for a change of the model between the last stage and now, else the claim's own test and the uncertainty that
@@ -19,7 +19,7 @@ import os
 
 import pandas as pd
 
-from analysis.tables import write_table
+from analysis.tables import add_provenance_argument, check_tables, write_table
 
 SCENES = ("uniaxial", "brazilian", "stretching", "calving")
 ORDER = {"not reproduced": 0, "not testable here": 0, "partly reproduced": 1, "reproduced": 2}
@@ -41,7 +41,7 @@ MODEL_WHY = {
 }
 
 
-# What issue 22 changed in the calving scene (the other scenes' tables are the same runs)
+# What the 3-D calving scene changed (the other scenes' tables are the same runs)
 CALVING_3D_WHY = {
     "calving": "3-D GenGeo blocks 2 m deep (Appendix B) instead of one planar layer (coarser than the study's), the ice "
                "cohesion from the three design goals (tables/calving_cohesion.csv), receivers averaging the particles "
@@ -115,11 +115,15 @@ def main(argv=None):
     parser.add_argument("--after", required=True)
     parser.add_argument("--after-label", default="now")
     parser.add_argument("--tables", required=True)
+    add_provenance_argument(parser)
     args = parser.parse_args(argv)
+    # today's claims tables must be today's model's; the kept stages' are of the models their folders name
+    check_tables([os.path.join(args.after, f"{scene}_claims.csv") for scene in SCENES
+                  if os.path.exists(os.path.join(args.after, f"{scene}_claims.csv"))], args.provenance)
     stages = [tuple(s.split("=", 1)) for s in args.stage] + ([("before", args.before)] if args.before else [])
     frame = compare(stages, args.after, args.after_label)
     write_table(frame, os.path.join(args.tables, "claims_before_after.csv"),
-                os.path.join(args.tables, "claims_before_after.md"))
+                os.path.join(args.tables, "claims_before_after.md"), provenance=args.provenance)
     counts = frame["changed"].value_counts().to_dict()
     print(f"{len(frame)} claims; changed ({stages[-1][0]} -> {args.after_label}): {counts}")
 

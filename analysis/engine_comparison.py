@@ -3,7 +3,8 @@
     python -m analysis.engine_comparison --esys E1.h5 ... --yade Y1.h5 ... --cases JSON \
         --brazilian-esys B1.h5 ... --brazilian-yade ... --stretching-esys S1.h5 ... --stretching-yade ... \
         --calving-esys C1.h5 ... --calving-yade ... --young-fit '[0.3, 0.8]' --reference reference \
-        --csv results/tables/engine_comparison.csv --md results/tables/engine_comparison.md
+        --csv results/tables/engine_comparison.csv --md results/tables/engine_comparison.md \
+        --provenance '{"engine_model": "esys", "tier": "laptop"}'
 
 Compression: `--cases` is a JSON list [[packing, Rmax/Rmin, set_id], ...] in the order of the records. Both
 engines' records are read by analysis/uniaxial.py (the same fit window and definitions); the study's values are
@@ -12,7 +13,7 @@ broke; its potential-energy shares) and Table 7 (kinetic-energy shares). The stu
 Brazilian (records paired in order, one disc each): analysis/brazilian.py's Pmax, d_c/D, Epot(d_c), the two
 plates' load imbalance at d_c and the share of breaks on the loading diameter; the study prints d_c only
 (0.10-0.12 mm on D = 10 mm: d_c/D 0.011 +- 0.001), no per-disc Pmax.
-Calving (records paired in order, one scenario each; issue 22): t_crack, t_detach, t_impact (s after release), the
+Calving (records paired in order, one scenario each): t_crack, t_detach, t_impact (s after release), the
 main body's kept fraction, the largest fragment's share of the fallen ice and the peak |a| of the water and ice
 receivers R1 (mass-weighted group means); no study values (the study prints no such numbers per scenario).
 Stretching (records paired in order, one model and velocity each): analysis/stretching.py's macro E (slope between
@@ -24,7 +25,7 @@ E with the stress read as the ESyS tutorial computes it, (F_bottom - F_top)/A, t
 over one area: ESyS's from its own series `stress_bottom_minus_top`, YADE's as twice its mean-platen fit
 (the tutorial's sum is twice the mean) -- the hypothesis that the study's macro E is twice ours.
 
-Parity (issue 20; column `parity`, the YADE run's engine_model in `yade_model`): YADE against ESyS on the same packing,
+Parity (column `parity`, the YADE run's engine_model in `yade_model`): YADE against ESyS on the same packing,
 YADE/ESyS within PARITY (5 %) on every number, energy shares within SHARE_POINTS (1.5 percentage points), the same
 broken/unbroken outcome. `--scatter` (JSON {compression|brazilian|stretching: [[records of the other seeds], ...]},
 one list per case in the cases' order) gives ESyS's values on GenGeo packings of other seeds: `esys_seed_min`,
@@ -45,7 +46,7 @@ import numpy as np
 
 from analysis import uniaxial
 from analysis.records import read_record
-from analysis.tables import write_table
+from analysis.tables import add_provenance_argument, check_records, check_tables, write_table
 from analysis.uniaxial_tables import SHARE_COLUMNS, study_tables, study_twin
 
 AGREE = 0.15  # two values agree when they are within 15 % of each other
@@ -452,8 +453,12 @@ def main():
     parser.add_argument("--keep-other-cases", metavar="CSV", help="a copy of a finished table: its rows of every case "
                         "(packing and set_id) not made by this call are kept (one scene rerun alone; Snakemake deletes "
                         "the rule's outputs before it runs, so this is a command of its own)")
+    add_provenance_argument(parser)
     a = parser.parse_args()
     import pandas as pd
+
+    # the YADE runs' model is the table's; ESyS-Particle's records are the esys columns
+    check_records(a.yade + a.brazilian_yade + a.stretching_yade + a.calving_yade, a.provenance)
 
     scatter = json.loads(a.scatter)
     rows = comparison(json.loads(a.cases), a.esys, a.yade, a.reference, scatter.get("compression"))
@@ -463,11 +468,12 @@ def main():
     rows += calving_rows(a.calving_esys, a.calving_yade)
     table = pd.DataFrame(rows, columns=COLUMNS)
     if a.keep_other_cases:
+        check_tables([a.keep_other_cases], a.provenance)
         kept = pd.read_csv(a.keep_other_cases)
         made = set(zip(table.packing, table.set_id.astype(str)))
         kept = kept[[(p, str(s)) not in made for p, s in zip(kept.packing, kept.set_id)]]
         table = pd.concat([kept, table], ignore_index=True)[COLUMNS]
-    write_table(table, a.csv, a.md, markdown=markdown(table))
+    write_table(table, a.csv, a.md, markdown=markdown(table), provenance=a.provenance)
     with_ratio = table[["packing", "set_id", "quantity", "study", "esys", "yade", "verdict"]]
     print(with_ratio.to_string(max_colwidth=70))
 

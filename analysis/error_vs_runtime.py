@@ -2,7 +2,8 @@
 
     python -m analysis.error_vs_runtime --records results/runs/ladder/*/*.h5 \
         --ladder '{"uniaxial_compression": {"reference": "r0.7_dt0.25_v0.5", "base": "r1_dt0.5_v1", "tolerance": 0.05}}' \
-        --benchmarks results/benchmarks/ladder --tables results/tables --figures results/figures
+        --benchmarks results/benchmarks/ladder --tables results/tables --figures results/figures \
+        --provenance '{"engine_model": "esys", "tier": "laptop"}'
 
 Every rung is one record of a scene's own script (results/runs/ladder/<scene>/<rung>.h5, rung id
 r<radius scale>_dt<dt fraction>_v<rate factor>). For each scene's key outputs the error of a rung is
@@ -33,7 +34,8 @@ from analysis import brazilian, uniaxial  # noqa: E402
 from analysis.calving import receiver_series  # noqa: E402
 from analysis.records import engine_model, read_record  # noqa: E402
 from analysis.stretching import macro_young  # noqa: E402
-from analysis.tables import save_figure, table_parser, write_table  # noqa: E402
+from analysis.tables import (PROVENANCE_COLUMNS, check_tables, provenance, save_figure, table_parser,  # noqa: E402
+                             write_table)
 
 RUNG = re.compile(r"r(?P<scale>[0-9.e+-]+)_dt(?P<dt>[0-9.e+-]+)_v(?P<rate>[0-9.e+-]+?)(?:_s(?P<seed>[0-9]+))?$")
 
@@ -248,17 +250,23 @@ def main(argv=None):
     parser.add_argument("--keep-other-scenes", metavar="DIR", help="take the rows of the scenes not in --ladder from "
                         "DIR/error_vs_runtime.csv and DIR/error_vs_runtime_cheapest.csv")
     args = parser.parse_args(argv)
+    made_with = provenance(args)
     ladder = json.loads(args.ladder)
     frame, cheapest = add_errors(rung_rows(args.records, ladder, args.benchmarks), ladder)
     if args.keep_other_scenes:
-        kept = [pd.read_csv(os.path.join(args.keep_other_scenes, f"error_vs_runtime{tail}.csv")) for tail in ("", "_cheapest")]
-        frame, cheapest = (pd.concat([k[~k.scene.isin(list(ladder))], new], ignore_index=True)
+        paths = [os.path.join(args.keep_other_scenes, f"error_vs_runtime{tail}.csv") for tail in ("", "_cheapest")]
+        check_tables(paths, made_with)
+        kept = [pd.read_csv(path) for path in paths]
+        # the kept tables' provenance columns that the new rows do not carry are stamped again on writing
+        frame, cheapest = (pd.concat([k[~k.scene.isin(list(ladder))].drop(columns=[c for c in PROVENANCE_COLUMNS
+                                                                                     if c not in new]), new],
+                                     ignore_index=True)
                            for k, new in zip(kept, (frame, cheapest)))
     frame = frame.sort_values(["scene", "output", "wall_s"])[COLUMNS]
     write_table(frame, os.path.join(args.tables, "error_vs_runtime.csv"),
-                os.path.join(args.tables, "error_vs_runtime.md"))
+                os.path.join(args.tables, "error_vs_runtime.md"), provenance=made_with)
     write_table(cheapest, os.path.join(args.tables, "error_vs_runtime_cheapest.csv"),
-                os.path.join(args.tables, "error_vs_runtime_cheapest.md"))
+                os.path.join(args.tables, "error_vs_runtime_cheapest.md"), provenance=made_with)
     for scene in ladder:
         figure(frame, scene, ladder[scene]["tolerance"], os.path.join(args.figures, f"error_vs_runtime_{scene}.png"))
     print(cheapest.to_string(index=False))

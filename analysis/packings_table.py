@@ -2,7 +2,8 @@
 
     python -m analysis.packings_table --packings results/packings/A.h5 results/packings/B.h5 \
         --names '[["stretching_plate", "stretching"], ["uniaxial_cylinder", "uniaxial_compression"]]' \
-        --csv results/tables/packings.csv --md results/tables/packings.md
+        --csv results/tables/packings.csv --md results/tables/packings.md \
+        --provenance '{"engine_model": "none", "tier": "laptop"}'
 
 One row per packing file: config name, packer, shape, dims, particles, bonds (GenGeo's generateBonds;
 empty for grown packings, which the YADE scenes bond themselves), bonds per particle, solid fraction
@@ -15,7 +16,7 @@ import h5py
 import numpy as np
 import pandas as pd
 
-from analysis.tables import write_table
+from analysis.tables import add_provenance_argument, write_table
 
 QUANTILES = {"r_min_m": 0.0, "r_q10_m": 0.1, "r_q50_m": 0.5, "r_q90_m": 0.9, "r_max_m": 1.0}
 
@@ -64,12 +65,13 @@ def main():
     p.add_argument("--names", required=True, help="JSON list of [config name, scene], one per packing")
     p.add_argument("--csv", required=True)
     p.add_argument("--md", required=True)
+    add_provenance_argument(p)  # engine_model none: packings, no DEM model
     a = p.parse_args()
     names = json.loads(a.names)
     if len(names) != len(a.packings):
         p.error(f"{len(a.packings)} packings but {len(names)} names")
     frame = packings_table(a.packings, names)
-    write_table(frame, a.csv, a.md)
+    write_table(frame, a.csv, a.md, provenance=a.provenance)
     print(frame.to_string(index=False))
 
 

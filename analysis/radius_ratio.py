@@ -1,7 +1,8 @@
 """The radius-ratio question for compression: macro/micro E and macro nu against Rmax/Rmin on GenGeo cylinders.
 
     python -m analysis.radius_ratio --records R1.h5 ... --reference reference --tables results/tables \
-        --figures results/figures
+        --figures results/figures \
+        --provenance '{"engine_model": "esys", "tier": "laptop"}'
 
 The study reports macro E / micro E of about 4.9 for every parameter set (Tables 2 and 4; radii 0.3-3.0 mm,
 ratio 10). Our default cylinders have ratio 3. Each record here is one parameter set compressed on a
@@ -21,7 +22,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from analysis.records import read_record  # noqa: E402
-from analysis.tables import save_figure, table_parser, write_table  # noqa: E402
+from analysis.tables import provenance, save_figure, table_parser, write_table  # noqa: E402
 from analysis.uniaxial import analyse  # noqa: E402
 from analysis.uniaxial_tables import study_tables  # noqa: E402
 
@@ -93,14 +94,15 @@ def plot(runs, study_median, path):
 
 def main(argv=None):
     args = table_parser(__doc__).parse_args(argv)
+    made_with = provenance(args)
     macro_ref, _, _ = study_tables(args.reference)
     study_median = float((macro_ref.macro_young_GPa * 1e3 / macro_ref.micro_young_MPa).median())
     runs = runs_table(args.records, macro_ref)
     summary = summary_table(runs, study_median)
     write_table(runs, os.path.join(args.tables, "uniaxial_radius_ratio_runs.csv"),
-                os.path.join(args.tables, "uniaxial_radius_ratio_runs.md"))
+                os.path.join(args.tables, "uniaxial_radius_ratio_runs.md"), provenance=made_with)
     write_table(summary, os.path.join(args.tables, "uniaxial_radius_ratio.csv"),
-                os.path.join(args.tables, "uniaxial_radius_ratio.md"))
+                os.path.join(args.tables, "uniaxial_radius_ratio.md"), provenance=made_with)
     plot(runs, study_median, os.path.join(args.figures, "uniaxial_radius_ratio.png"))
     print(summary.to_string())
 

@@ -50,13 +50,25 @@ def read_record(path):
     return Record(path=path, series=series, attrs=attrs, datasets=datasets)
 
 
+def read_attrs(path):
+    """A record's attributes alone, decoded (no series: what the provenance check of a table script reads)."""
+    with h5py.File(path, "r") as f:
+        return {k: _decode(v) for k, v in f.attrs.items()}
+
+
+ESYS_PARTICLE = "esys-particle"  # engine_model of a record ESyS-Particle itself made (esys_scripts/)
+
+
 def engine_model(record_or_attrs, params=None):
     """Which model made a record: 'esys-particle' (ESyS-Particle itself), or the YADE run's `engine_model`
     ('esys': ESyS's model in YADE; 'yade': YADE's own conventions, also every record made before the key existed)."""
-    attrs = record_or_attrs.attrs if params is None else record_or_attrs
-    params = record_or_attrs.params if params is None else params
-    if attrs.get("engine") == "esys-particle":
-        return "esys-particle"
+    if isinstance(record_or_attrs, dict):  # attributes alone (read_attrs)
+        attrs, params = record_or_attrs, record_or_attrs.get("params", {}) if params is None else params
+    else:
+        attrs = record_or_attrs.attrs if params is None else record_or_attrs
+        params = record_or_attrs.params if params is None else params
+    if attrs.get("engine") == ESYS_PARTICLE:
+        return ESYS_PARTICLE
     return params.get("engine_model", "yade")
 
 

@@ -3,7 +3,8 @@
     python -m analysis.sample_size --records R1.h5 ... --benchmarks B1.tsv ... --reference reference \
         --settings '{"study_radius_over_rmax": 16.67, "tolerance": 0.15, "insert_fails_default": 1000}' \
         --csv results/tables/uniaxial_sample_size.csv --md results/tables/uniaxial_sample_size.md \
-        --figure results/figures/uniaxial_sample_size.png
+        --figure results/figures/uniaxial_sample_size.png \
+        --provenance '{"engine_model": "esys", "tier": "laptop"}'
 
 The study's headline, macro E / micro E 4.85 (the median over its 39 sets of Tables 2 and 4), comes from a cylinder of
 radius 50 mm at radii 0.3-3 mm: radius / Rmax 16.7. Ours are elastic runs (rules/sample_size.smk) of one set on
@@ -36,7 +37,7 @@ from scipy import stats  # noqa: E402
 
 from analysis.claim_stats import LEVEL, undecided  # noqa: E402
 from analysis.records import read_record  # noqa: E402
-from analysis.tables import save_figure, write_table  # noqa: E402
+from analysis.tables import add_provenance_argument, provenance, save_figure, write_table  # noqa: E402
 from analysis.uniaxial import analyse  # noqa: E402
 from analysis.uniaxial_tables import study_tables  # noqa: E402
 
@@ -183,7 +184,9 @@ def main(argv=None):
     p.add_argument("--csv", required=True)
     p.add_argument("--md", required=True)
     p.add_argument("--figure", required=True)
+    add_provenance_argument(p)
     a = p.parse_args(argv)
+    made_with = provenance(a)  # the YADE runs' model; ESyS-Particle's runs are the rows of engine 'esys'
     settings = json.loads(a.settings)
     macro_ref, _, _ = study_tables(a.reference)
     study = float((macro_ref.macro_young_GPa * 1e3 / macro_ref.micro_young_MPa).median())
@@ -193,9 +196,9 @@ def main(argv=None):
     runs = runs.sort_values(["engine", "insert_fails", "radius_over_rmax"], ascending=[False, False, True])
     runs = runs.reset_index(drop=True)
     fits = fit_table(runs, study, settings)
-    write_table(runs.drop(columns=["record"]), a.csv, a.md)
+    write_table(runs.drop(columns=["record"]), a.csv, a.md, provenance=made_with)
     fit_csv = a.csv.replace(".csv", "_fit.csv")
-    write_table(fits, fit_csv, a.md.replace(".md", "_fit.md"))
+    write_table(fits, fit_csv, a.md.replace(".md", "_fit.md"), provenance=made_with)
     plot(runs, fits, study, settings, a.figure)
     pd.set_option("display.width", 250)
     print(runs.drop(columns=["record"]).to_string())

@@ -1,7 +1,8 @@
 """The stability sweep's table (rules/stability.smk, docs/stability.md).
 
     python -m analysis.stability_tables --records results/runs/stability/*.h5 \
-        --csv results/tables/stability.csv --md results/tables/stability.md [--tolerance 0.01]
+        --csv results/tables/stability.csv --md results/tables/stability.md [--tolerance 0.01] \
+        --provenance '{"engine_model": "esys", "tier": "laptop"}'
 
 One row per run: case, dt factor, dt, the study's bound (Eq. 21), YADE's P-wave estimate, the bonded
 network's (Gershgorin) bound, dt over each, the energy imbalance (final and largest over the run),
@@ -21,7 +22,7 @@ import pandas as pd
 
 from analysis.energy_balance import TERMS, balance
 from analysis.records import read_record
-from analysis.tables import write_table
+from analysis.tables import add_provenance_argument, provenance, write_table
 
 COLUMNS = ["case", "dt_factor", "dt_s", "bound_eq21_s", "yade_pwave_s", "network_bound_s", "dt_over_eq21",
            "dt_over_pwave", "dt_over_network", "energy_imbalance", "energy_imbalance_max", "energy_imbalance_min",
@@ -90,9 +91,11 @@ def main(argv=None):
     parser.add_argument("--md")
     parser.add_argument("--tolerance", type=float, default=0.01,
                         help="|energy imbalance| above which a stable run is flagged (config stability.imbalance_tolerance)")
+    add_provenance_argument(parser)
     args = parser.parse_args(argv)
+    made_with = provenance(args)
     table = stability_table(args.records, args.tolerance)
-    write_table(table, args.csv, args.md)
+    write_table(table, args.csv, args.md, provenance=made_with)
     for verdict_, group in table.groupby("verdict", sort=False):
         print(f"{verdict_}: {len(group)} runs: " + ", ".join(f"{c} x{f:g}" for c, f in zip(group.case, group.dt_factor)))
     unstable = table[table.verdict.str.startswith("unstable")]

@@ -2,7 +2,8 @@
 
     python -m analysis.stretching_tables --records results/runs/stretching/*.h5 --reference reference \
         --tables results/tables --figures results/figures --analysis '{"young_fit": [0.3, 0.8], ...}'
-        [--scatter results/tables/seed_scatter.csv] [--tier NAME=CSV ...]
+        [--scatter results/tables/seed_scatter.csv] [--tier NAME=CSV ...] \
+        --provenance '{"engine_model": "esys", "tier": "laptop"}'
 
 Writes stretching_k_to_young.{csv,md} (Table 10: macro E of the calibration pull beside the study's),
 stretching_strength.{csv,md} (Table 11: dynamic strength per model and velocity, with energies and the
@@ -30,7 +31,7 @@ from analysis import stretching  # noqa: E402
 from analysis.claims import record  # noqa: E402
 from analysis.claims import stretching as stretching_claims  # noqa: E402
 from analysis.records import read_record  # noqa: E402
-from analysis.tables import save_figure, table_parser, tiers, write_table  # noqa: E402
+from analysis.tables import provenance, save_figure, table_parser, tiers, write_table  # noqa: E402
 from analysis.uncertainty import SeedScatter  # noqa: E402
 
 MPA = 1e-6
@@ -340,6 +341,7 @@ def main(argv=None):
                                                       "modulus_to_Pa")
     ap.add_argument("--scatter", help="seed-scatter table (analysis/uncertainty.py); absent or missing: none")
     a = ap.parse_args(argv)
+    made_with = provenance(a)
     analysis = json.loads(open(a.analysis).read() if os.path.exists(a.analysis) else a.analysis)
     runs = load_runs(a.records, analysis["classifier"])
     study_young, study_strength, study_types = study_tables(a.reference)
@@ -348,12 +350,15 @@ def main(argv=None):
     strength = strength_table(runs, study_strength, young)
     cracks = crack_table(runs, study_types)
     t, f = a.tables, a.figures
-    write_table(young, f"{t}/stretching_k_to_young.csv", f"{t}/stretching_k_to_young.md", float_format="%.6g")
-    write_table(strength, f"{t}/stretching_strength.csv", f"{t}/stretching_strength.md", float_format="%.6g")
-    write_table(cracks, f"{t}/stretching_crack_types.csv", f"{t}/stretching_crack_types.md", float_format="%.6g")
+    write_table(young, f"{t}/stretching_k_to_young.csv", f"{t}/stretching_k_to_young.md", float_format="%.6g",
+                provenance=made_with)
+    write_table(strength, f"{t}/stretching_strength.csv", f"{t}/stretching_strength.md", float_format="%.6g",
+                provenance=made_with)
+    write_table(cracks, f"{t}/stretching_crack_types.csv", f"{t}/stretching_crack_types.md", float_format="%.6g",
+                provenance=made_with)
     scatter = SeedScatter.from_csv(a.scatter)
     record.write(stretching_claims.claims(strength, cracks, young, study_strength, study_types, scatter),
-                 f"{t}/stretching_claims.csv", stretching_claims.TITLE, tiers=tiers(a.tier))
+                 f"{t}/stretching_claims.csv", stretching_claims.TITLE, tiers=tiers(a.tier), provenance=made_with)
     young_figure(runs, young, study_young, analysis, f"{f}/stretching_k_to_young.png")
     velocity_panels(runs, "stress", "stress / normalK", f"{f}/stretching_stress_strain.png",
                     scale=1.0 / analysis["modulus_to_Pa"], per_k=True,

@@ -1,6 +1,7 @@
 """Audit of the study's own time steps: each scene's printed dt against its stability bound, in SI.
 
-    python -m analysis.study_settings_audit --reference reference --tables results/tables [--config config/config.yaml]
+    python -m analysis.study_settings_audit --reference reference --tables results/tables \
+        [--config config/config.yaml] --provenance '{"engine_model": "none", "tier": "laptop"}'
 
 One row per scene and parameter set of the study (Klejment 2020): the 39 compression sets (Tables 1,
 2, 4), the Brazilian discs (Table 8; each Rmin of Fig. 18, Rmax 0.2 mm; Table 8's dt and the text's),
@@ -28,7 +29,8 @@ import os
 import pandas as pd
 import yaml
 
-from analysis.tables import write_table
+from analysis.tables import add_provenance_argument, with_provenance_line, write_table
+from plan.audit import readings as readings_of
 from yade_scripts.bounds import eq21_bound, nrot_bond_stiffness, pwave_bound  # the runs' own formulas
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -60,18 +62,6 @@ def spring_bound(density, normal_k_pa, rmin, rmax):
     m_min = 4.0 / 3.0 * math.pi * density * rmin ** 3
     k_max = nrot_bond_stiffness(normal_k_pa, rmax, rmax)
     return 2.0 * math.sqrt(m_min / (2.0 * k_max)), k_max
-
-
-def readings_from_config(config):
-    """The unit readings this project uses for the study's numbers (config keys), as a flat dict."""
-    return {
-        "compression_young_to_Pa": config["uniaxial_compression"]["units"]["young_to_Pa"],
-        "brazilian_young_to_Pa": config["brazilian"]["units"]["young_to_Pa"],
-        "brazilian_density": config["brazilian"]["density"],
-        "stretching_modulus_to_Pa": config["stretching"]["units"]["modulus_to_Pa"],
-        "stretching_density": config["stretching"]["density_kg_m3"],
-        "calving_project_ice_young_Pa": config["calving"]["ice"]["young_Pa"],
-    }
 
 
 def verdict(ratio):
@@ -266,7 +256,7 @@ def summary(frame):
     return pd.DataFrame(rows)
 
 
-def write_markdown(path, frame, summ, relation, notes):
+def write_markdown(path, frame, summ, relation, notes, provenance):
     cols = ["scene", "set", "dt_source", "E_Pa", "rho_kg_m3", "rmin_m", "rmax_m", "dt_s", "bound_s",
             "bound_pwave_s", "dt_over_bound", "alt_E_Pa", "alt_rho_kg_m3", "alt_bound_s", "alt_dt_over_bound",
             "stable_under", "anomaly"]
@@ -282,7 +272,7 @@ def write_markdown(path, frame, summ, relation, notes):
                                                              frame[cols].to_markdown(index=False, floatfmt=".4g"), ""]
     tmp = path + ".tmp"
     with open(tmp, "w") as f:
-        f.write("\n".join(text))
+        f.write(with_provenance_line("\n".join(text), provenance))
     os.replace(tmp, path)
 
 
@@ -292,14 +282,15 @@ def main(argv=None):
     parser.add_argument("--tables", required=True, help="output directory (results/tables)")
     parser.add_argument("--config", default=os.path.join(ROOT, "config", "config.yaml"),
                         help="the project's config: unit readings of the study's numbers")
-    parser.add_argument("--readings", help="JSON of readings_from_config(config) (the workflow passes it); "
+    parser.add_argument("--readings", help="JSON of plan.audit.readings(config) (the workflow passes it); "
                                            "overrides --config")
+    add_provenance_argument(parser)  # engine_model none: the study's printed settings, no run
     args = parser.parse_args(argv)
     if args.readings:
         readings = json.loads(args.readings)
     else:
         with open(args.config) as f:
-            readings = readings_from_config(yaml.safe_load(f))
+            readings = readings_of(yaml.safe_load(f))
     frame, _ = audit(args.reference, readings)
     summ = summary(frame)
     relation = relation_to_anomalies(frame)
@@ -321,8 +312,8 @@ def main(argv=None):
     notes.append("walls (NRotElasticWallPrms normalK) and the bonded network's many bonds per particle "
                  "tighten every bound further; not counted here (the runs' own network bound is in each record)")
     csv = os.path.join(args.tables, "study_settings_audit.csv")
-    write_table(frame, csv)
-    write_markdown(os.path.join(args.tables, "study_settings_audit.md"), frame, summ, relation, notes)
+    write_table(frame, csv, provenance=args.provenance)
+    write_markdown(os.path.join(args.tables, "study_settings_audit.md"), frame, summ, relation, notes, args.provenance)
     print(summ.to_string(index=False))
     print(relation.to_string(index=False))
     for n in notes:

@@ -3,7 +3,8 @@ rest on, measured on GenGeo packings of other seeds than the config's own, besid
 
     python -m analysis.uncertainty --runs '[["brazilian", "brazilian_g200", 1, "results/runs/brazilian/brazilian_g200.h5"],
         ["brazilian", "brazilian_g200", 2, "results/runs/uncertainty/brazilian/brazilian_g200_s2.h5"], ...]' \
-        --table results/tables/seed_scatter.csv          (rule seed_scatter writes the list from plan/uncertainty.py)
+        --table results/tables/seed_scatter.csv --provenance '{"engine_model": "esys", "tier": "laptop"}'
+        (rule seed_scatter writes the list from plan/uncertainty.py)
 
 One row per scene, case and quantity (the per-run keys of the scene's own analysis: analysis.uniaxial.analyse,
 analysis.brazilian.analyse, analysis.stretching.summary, analysis.calving.scenario_summary and receiver_metrics as
@@ -18,7 +19,7 @@ import numpy as np
 import pandas as pd
 
 from analysis.claim_stats import SEED_SD_FACTOR
-from analysis.tables import write_table
+from analysis.tables import add_provenance_argument, check_records, write_table
 
 COLUMNS = ["scene", "case", "quantity", "seeds", "values", "n", "mean", "sd", "rel_sd"]
 RUN_COST = {"wall_seconds", "cpu_seconds", "cpu_s", "loop_seconds", "packing_seconds"}  # the machine's, not the seed's
@@ -163,15 +164,18 @@ def main(argv=None):
     parser.add_argument("--runs", required=True, help="JSON: [[scene, case, seed, record path], ...]")
     parser.add_argument("--calving", default="{}", help="JSON: calving analysis settings")
     parser.add_argument("--table", required=True)
+    add_provenance_argument(parser)
     args = parser.parse_args(argv)
     calving = json.loads(args.calving)
+    check_records([path for _, _, _, path in json.loads(args.runs)], args.provenance)
     entries = []
     for scene, case, seed, path in json.loads(args.runs):
         values = quantities(scene, path, calving)
         entries.append((scene, int(seed), case, values))
         print(f"{scene} {case} seed {seed}: {len(values)} quantities from {path}")
     frame = pd.DataFrame(scatter_rows(entries), columns=COLUMNS)
-    write_table(frame, args.table, os.path.splitext(args.table)[0] + ".md", float_format="%.6g")
+    write_table(frame, args.table, os.path.splitext(args.table)[0] + ".md", float_format="%.6g",
+                provenance=args.provenance)
     wide = frame[frame.n >= 2]
     print(f"{len(frame)} rows, {len(wide)} with two seeds or more")
 

@@ -2,11 +2,12 @@
 
     python -m analysis.uniaxial_tables --records results/runs/uniaxial_compression/*.h5 \
         --reference reference --tables results/tables --figures results/figures \
-        [--scatter results/tables/seed_scatter.csv] [--tier NAME=CSV ...]
+        [--scatter results/tables/seed_scatter.csv] [--tier NAME=CSV ...] \
+        --provenance '{"engine_model": "esys", "tier": "laptop"}'
 
 Writes uniaxial_micro_macro.{csv,md}, uniaxial_energy_shares.{csv,md}, uniaxial_claims.{csv,md} (the claims of
 analysis/claims/uniaxial.py, imported in main() only: that module imports this one) and the
-figures uniaxial_stress_strain_{940,2260}.png, uniaxial_energy_shares.png,
+figures uniaxial_stress_strain_<density>.png (one per density of the runs), uniaxial_energy_shares.png,
 uniaxial_micro_vs_macro_young.png. Unstable runs are listed but never enter a fit or a claim.
 
 Any parameter sets tabulate, not only the study's (README "Your own material"): a set without a study twin
@@ -27,7 +28,7 @@ from analysis import uniaxial  # noqa: E402
 from analysis.claims import record  # noqa: E402
 from analysis.records import read_record  # noqa: E402
 from analysis.uncertainty import SeedScatter  # noqa: E402
-from analysis.tables import save_figure, table_parser, tiers, write_table  # noqa: E402
+from analysis.tables import provenance, save_figure, table_parser, tiers, write_table  # noqa: E402
 
 MPA, GPA = 1e6, 1e9
 NO_STUDY = "no study value"
@@ -165,35 +166,116 @@ def energy_table(results, potential_ref, kinetic_ref, twins=None):
     return pd.DataFrame(rows, columns=ENERGY_COLUMNS)
 
 
-def plot_stress_strain(records, density, path):
-    fig, ax = plt.subplots(figsize=(7, 4.5))
-    for rec in records:
-        if rec.params.get("density") == density and rec.stable and rec.attrs["stop_reason"].startswith("failure"):
-            ax.plot(100 * rec.series.strain_axial, rec.series.stress_axial / MPA, label=rec.params["set_id"])
-    ax.set_xlabel("axial strain [%]")
-    ax.set_ylabel("axial stress [MPa]")
-    ax.set_title(f"Broken samples, density {density:g} kg/m3 (study Table {3 if density == 940 else 5})")
-    if ax.lines:
+def density_records(records, density):
+    """The stable records of one density, split into (broken, not broken), in the parameter file's order."""
+    mine = [r for r in records if r.params.get("density") == density and r.stable]
+    failed = [r.attrs["stop_reason"].startswith("failure") for r in mine]
+    return [r for r, f in zip(mine, failed) if f], [r for r, f in zip(mine, failed) if not f]
+
+
+def set_label(params):
+    """A set's id and its micro parameters, as the colour bar names the curves."""
+    return (f"{params['set_id']}: E {params['young_Pa'] / GPA:.3g} GPa, nu {params['poisson']:g}, "
+            f"C {params['cohesion_Pa'] / MPA:.3g} MPa, tan {params['tan_angle']:g}")
+
+
+def study_table_name(micro_macro, density):
+    """The study's table of this density's sets ('Table 2', 'Table 4'), '' when none of them is the study's."""
+    rows = micro_macro[micro_macro.density_kg_m3 == density]
+    if not rows.study_macro_young_GPa.notna().any():
+        return ""
+    return {940: "Table 2", 2260: "Table 4"}.get(int(round(density)), "Tables 2 and 4")
+
+
+def stress_strain_name(density):
+    """The stress-strain figure of one density, as plan.uniaxial_compression.stress_strain_figures names it."""
+    return f"uniaxial_stress_strain_{density:g}.png"
+
+
+LINE_STYLES = ("-", "--", "-.", ":")   # with the colour: neighbours on the colour map differ in style too
+
+
+def plot_stress_strain(records, micro_macro, density, path):
+    """(a) the stress-strain curves of the samples of one density that broke, one colour a set (colour bar: the
+    set and its micro parameters), on a log stress axis when the peaks span more than a factor of 20 (micro E
+    spans decades); the samples that did not break, in grey, only when none broke. (b) macro Young's modulus of
+    every stable set of the density, ours against the study's (Tables 2 and 4) where the set is the study's."""
+    broken, intact = density_records(records, density)
+    curves = broken or intact
+    fig, (ax, ax_e) = plt.subplots(1, 2, figsize=(14, 5), gridspec_kw={"width_ratios": [1.6, 1]},
+                                   layout="constrained")
+    palette = plt.get_cmap("turbo")(np.linspace(0.05, 0.95, len(broken)))
+    colour = {r.params["set_id"]: tuple(c) for r, c in zip(broken, palette)}
+    for k, rec in enumerate(curves):
+        strain, stress = 100 * rec.series.strain_axial.to_numpy(), rec.series.stress_axial.to_numpy() / MPA
+        if broken:
+            ax.plot(strain, stress, LINE_STYLES[k % len(LINE_STYLES)], color=colour[rec.params["set_id"]], lw=1.3)
+        else:
+            ax.plot(strain, stress, color="0.5", lw=1.0, label=rec.params["set_id"])
+    peaks = [np.nanmax(r.series.stress_axial) / MPA for r in curves]
+    if peaks and max(peaks) > 20 * max(min(peaks), 1e-300):
+        ax.set_yscale("log")
+        ax.set_ylim(0.02 * min(peaks), 2 * max(peaks))
+    ax.set_xlabel("axial strain (%)")
+    ax.set_ylabel("axial stress (MPa)" + (", log scale" if ax.get_yscale() == "log" else ""))
+    ax.grid(alpha=0.3, which="both" if ax.get_yscale() == "log" else "major")
+    if broken:
+        ax.set_title(f"(a) the {len(broken)} samples that broke (of {len(broken) + len(intact)} stable runs)",
+                     fontsize=9)
+        sets = matplotlib.cm.ScalarMappable(matplotlib.colors.BoundaryNorm(np.arange(len(broken) + 1), len(broken)),
+                                            matplotlib.colors.ListedColormap(palette))
+        bar = fig.colorbar(sets, ax=[ax, ax_e], pad=0.01, fraction=0.04, aspect=40)
+        bar.set_ticks(np.arange(len(broken)) + 0.5)
+        bar.set_ticklabels([set_label(r.params) for r in broken], fontsize=6)
+        bar.ax.invert_yaxis()
+        bar.set_label("parameter set that broke (micro E, nu, cohesion C, tan of the friction angle)", fontsize=8)
+    elif intact:
+        ax.set_title(f"(a) no sample broke: the {len(intact)} stable runs, up to the strain cap", fontsize=9)
         ax.legend(fontsize=7, ncol=2)
     else:
-        ax.text(0.5, 0.5, f"no sample of density {density:g} kg/m3 broke", transform=ax.transAxes, ha="center")
+        ax.set_title(f"(a) every run of density {density:g} kg/m3 was unstable: no curve", fontsize=9)
+
+    rows = micro_macro[(micro_macro.density_kg_m3 == density) & (micro_macro.status == "ok")].reset_index(drop=True)
+    x = np.arange(len(rows))
+    grey = (0.55, 0.55, 0.55, 1.0)
+    colours = [colour.get(s, grey) for s in rows.set_id]
+    ax_e.scatter(x, rows.macro_young_GPa, c=colours, marker="o", s=30, label="ours", zorder=3)
+    study_table = study_table_name(micro_macro, density)
+    if study_table:
+        ax_e.scatter(x, rows.study_macro_young_GPa, facecolors="none", edgecolors=colours, marker="s", s=60,
+                     linewidths=1.3, label=f"study ({study_table})", zorder=2)
+    if len(rows):
+        ax_e.set_yscale("log")
+    ax_e.set_xticks(x)
+    ax_e.set_xticklabels(rows.set_id, rotation=90, fontsize=7)
+    ax_e.set_ylabel("macro Young's modulus (GPa)")
+    ax_e.grid(alpha=0.3, which="both")
+    ax_e.legend(fontsize=8, title="grey: did not break here" if len(intact) and broken else None, title_fontsize=7)
+    ax_e.set_title("(b) macro Young's modulus per set" + (f", beside the study's {study_table}" if study_table
+                                                          else " (no set of the study's)"), fontsize=9)
+    fig.suptitle(f"Uniaxial compression, density {density:g} kg/m3", fontsize=11)
     save_figure(fig, path)
 
 
 def plot_energy(energy, path):
-    fig, axes = plt.subplots(2, 1, figsize=(10, 7), sharex=True)
+    """Ours (solid) beside the study's (hatched, same colour) per set; the legend outside the axes, right."""
+    fig, axes = plt.subplots(2, 1, figsize=(12, 7), sharex=True)
     data = energy.reset_index(drop=True)
     x = np.arange(len(data))
     for ax, kinds, title in ((axes[0], ("normal", "shear", "bending", "twisting"), "potential (study Fig. 13)"),
                              (axes[1], ("kinetic_linear", "kinetic_rotational"), "kinetic (study Fig. 14)")):
         width = 0.8 / (2 * len(kinds))
+        offsets = (np.arange(2 * len(kinds)) - (2 * len(kinds) - 1) / 2) * width
         for k, kind in enumerate(kinds):
-            ax.bar(x + (2 * k) * width, data[f"{kind}_pct"], width, label=f"{kind} (YADE)")
-            ax.bar(x + (2 * k + 1) * width, data[f"study_{kind}_pct"], width, label=f"{kind} (study)", alpha=0.5)
-        ax.set_ylabel("share [%]")
-        ax.set_title(f"Energy shares in the breaking range: {title}")
-        ax.legend(fontsize=7, ncol=4)
-    axes[1].set_xticks(x + 0.4)
+            colour = f"C{k}"
+            ax.bar(x + offsets[2 * k], data[f"{kind}_pct"], width, color=colour, label=f"{kind}, ours")
+            ax.bar(x + offsets[2 * k + 1], data[f"study_{kind}_pct"], width, color=colour, alpha=0.35,
+                   hatch="///", edgecolor=colour, linewidth=0, label=f"{kind}, study")
+        ax.set_ylabel("share (%)")
+        ax.set_title(f"Energy shares in the breaking range: {title}", fontsize=10)
+        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.005, 1.0), borderaxespad=0)
+        ax.grid(alpha=0.3, axis="y")
+    axes[1].set_xticks(x)
     axes[1].set_xticklabels(data.set_id, rotation=90, fontsize=7)
     save_figure(fig, path)
 
@@ -218,6 +300,7 @@ def main():
     parser.add_argument("--scatter", default=None,
                         help="seed-scatter table (analysis/uncertainty.py); absent or missing: none measured")
     args = parser.parse_args()
+    made_with = provenance(args)
     scatter = SeedScatter.from_csv(args.scatter)
 
     macro_ref, potential_ref, kinetic_ref = study_tables(args.reference)
@@ -225,16 +308,18 @@ def main():
     micro_macro = micro_macro_table(results, macro_ref, set(potential_ref.index))
     energy = energy_table(results, potential_ref, kinetic_ref,
                           [r["set_id"] for r in results if study_twin(r, macro_ref) is not None])
-    write_table(micro_macro, f"{args.tables}/uniaxial_micro_macro.csv", f"{args.tables}/uniaxial_micro_macro.md")
-    write_table(energy, f"{args.tables}/uniaxial_energy_shares.csv", f"{args.tables}/uniaxial_energy_shares.md")
+    write_table(micro_macro, f"{args.tables}/uniaxial_micro_macro.csv", f"{args.tables}/uniaxial_micro_macro.md",
+                provenance=made_with)
+    write_table(energy, f"{args.tables}/uniaxial_energy_shares.csv", f"{args.tables}/uniaxial_energy_shares.md",
+                provenance=made_with)
     from analysis.claims import uniaxial as uniaxial_claims   # here, not at the top: it imports this module
 
     record.write(uniaxial_claims.claims(micro_macro, energy, scatter=scatter), f"{args.tables}/uniaxial_claims.csv",
-                 "Uniaxial compression: the study's claims (Section 4.2.4)", tiers=tiers(args.tier))
+                 "Uniaxial compression: the study's claims (Section 4.2.4)", tiers=tiers(args.tier), provenance=made_with)
 
     records = [read_record(p) for p in args.records]
-    for density in (940, 2260):
-        plot_stress_strain(records, density, f"{args.figures}/uniaxial_stress_strain_{density}.png")
+    for density in sorted({r.params["density"] for r in records}):
+        plot_stress_strain(records, micro_macro, density, os.path.join(args.figures, stress_strain_name(density)))
     plot_energy(energy, f"{args.figures}/uniaxial_energy_shares.png")
     plot_young(micro_macro, f"{args.figures}/uniaxial_micro_vs_macro_young.png")
     print(micro_macro[["set_id", "macro_young_GPa", "study_macro_young_GPa", "macro_poisson", "broke",

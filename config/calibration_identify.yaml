@@ -5,7 +5,7 @@
 # are the set's own (fixed). Merged over config/config.yaml (laptop scale):
 #   .venv/bin/snakemake calibrate --profile profiles/default --configfile config/calibration_identify.yaml
 # Outputs: results/calibration/identify_d2260_t07/ (iterations.csv, posterior.csv), results/tables/
-# calibration_identify_d2260_t07.csv|md, results/figures/calibration_identify_d2260_t07.png.
+# calibration_identify_d2260_t07.csv|md, results/figures/calibration_identify_d2260_t07.png (the committed ones, made with engine_model yade, are under results/tables/yade_model/ and results/figures/yade_model/).
 calibration:
   identify_d2260_t07:
     description: "micro E, nu and cohesion of d2260_t07 from its own macro E, nu and peak stress"

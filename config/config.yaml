@@ -3,8 +3,10 @@
 
 results_dir: results
 reference_dir: reference          # the study's own tables (CSV), copied from the study
+tables_only: false                # true (make tables): no rule packs or simulates, tables from the records on disk
 
 scenes: [uniaxial_compression, brazilian, calving, stretching]    # scenes the default target builds
+tier: laptop                      # the packing scale of this config, stamped on every table (column `tier`)
 
 # The DEM model every YADE scene runs (yade_scripts/dem/esys_model.py; docs/engine_comparison.md "The study's model
 # in YADE"). esys: the study's engine's, ESyS-Particle 2.3.5's, read from its source: beam from the centre distance
@@ -152,7 +154,7 @@ brazilian:                        # Brazilian disc test, study Section 4.3 and T
   # um) is left out of the default for time: on 18 Dec 2026 it peaked (22.4 kN, d/D 0.016) after about 11,200 steps and
   # 12 minutes of a shared core, then held above 90 % of its peak to step 13,760 (d/D 0.022, 30 minutes), each step
   # ~5 x costlier as ESyS's rule refreshes every bond near breaking; its stop (load < 20 % of the peak, or d/D 0.1)
-  # lay some 35,000 steps and hours further (README "Verdicts that can fail"). The claims say they were judged over
+  # lay some 35,000 steps and hours further (docs/history.md "Verdicts that can fail"). The claims say they were judged over
   # 2-5 only; config/paper.yaml (and brazilian.packings extended) cover the study's 2-7.41.
   packings: [brazilian_g200, brazilian_g250, brazilian_g333, brazilian_g500]
   study_rmax: 2.0e-4              # the study's fixed Rmax (m); tables give each run's Rmin at the study's scale
@@ -191,7 +193,7 @@ uniaxial_compression:
   units:
     # The study prints micro Young's modulus in MPa and cohesion as "dimensionless". We read both in
     # MPa (the unit of youngsModulus in the same parameter set): with that reading the samples that
-    # broke in the study are those with cohesion/E <= 0.01, as they are here. See README.md.
+    # broke in the study are those with cohesion/E <= 0.01, as they are here. See docs/uniaxial_compression.md.
     young_to_Pa: 1.0e+6
     cohesion_to_Pa: 1.0e+6
   friction: 0.4                   # contacts after breakage; the study's dynamicMu (its staticMu 0.6 has no YADE twin)
@@ -288,7 +290,7 @@ calving:
                                   # with |a| >= this x the receiver's own peak after the trigger
 
 calving_cohesion:
-  # The ice cohesion from the study's three design goals (Section 5.2; issue 22 item 2; rules/calving_cohesion.smk,
+  # The ice cohesion from the study's three design goals (Section 5.2; rules/calving_cohesion.smk,
   # `snakemake calving_cohesion`, not in the default target; docs/calving_cohesion.md): each scenario at each cohesion,
   # everything else the calving section's, stopped after_impact_s after the impact (enough to see the break-up).
   # calving.ice.cohesion_Pa takes the admissible value with most room on both sides (the centre of the admissible
@@ -318,7 +320,7 @@ uncertainty:
   calving: [h5_L10]
 
 ladder:
-  # Error against run time (issue 6; `snakemake ladder`, not in the default target): one run per scene,
+  # Error against run time (`snakemake ladder`, not in the default target): one run per scene,
   # each axis varied alone around the default config (radius scale 1, the scene's dt_fraction, rate 1),
   # plus the finest rung of all three axes at once, which is the reference of the errors.
   # radius_scales multiply every radius of the scene's packing(s) (coarser > 1 > finer); rate_factors
@@ -335,7 +337,7 @@ ladder:
   calving: {run: h5_L10, radius_scales: [1.3, 1.0, 0.8], dt_fractions: [0.25, 0.5, 0.9], rate_factors: [1.0], overrides: {after_impact_s: 1.0}}
 
 radius_ratio:
-  # The radius-ratio question (issue 11; `snakemake radius_ratio`, not in the default target): macro/micro E
+  # The radius-ratio question (`snakemake radius_ratio`, not in the default target): macro/micro E
   # and macro nu of three sets (one brittle at C/E 1e-3, one at 1e-4, one with tan(phi) = 0) on GenGeo
   # cylinders of the default size at Rmax/Rmin 3, 5 and 10 (the study's 0.3-3.0 mm), Rmax 7.5 mm in each;
   # the default cylinder (ratio 3, 1.6-4.8 mm) is the resolution check of ratio 3.
@@ -343,7 +345,7 @@ radius_ratio:
   sets: [d2260_t07, d2260_t13, d940_t11]
 
 engine_comparison:
-  # The study's own engine beside YADE (issue 12; rules/engine_comparison.smk, `snakemake engine_comparison`, not
+  # The study's own engine beside YADE (rules/engine_comparison.smk, `snakemake engine_comparison`, not
   # in the default target; docs/engine_comparison.md): ESyS-Particle 2.3.5 (esys_scripts/) runs the compression,
   # Brazilian and stretching scenes on the same GenGeo .geo as the YADE run. The YADE records are those of rules
   # uniaxial_compression_run (the packing of uniaxial_compression), radius_ratio_run (any other cylinder),
@@ -360,7 +362,7 @@ engine_comparison:
   stretching:
     models: [A, D, G]
     velocities: [1.0e-3, 5.0e-3]    # m/s: the calibration pull (macro E, Table 10) and Table 11's first velocity
-  calving: [h5_L10]                 # calving scenarios (issue 22): the YADE record of rule calving_run, its ice .geo and settled water
+  calving: [h5_L10]                 # calving scenarios: the YADE record of rule calving_run, its ice .geo and settled water
   scatter:                          # ESyS on packings of these GenGeo seeds too (the config's own are seed 1): the scatter
     seeds: [2, 3]                   # between realizations, beside the YADE/ESyS difference; on these packings' cases
     packings: [uniaxial_cylinder, brazilian_g200, brazilian_g500, stretching_plate]   # (ratio 10: 15 min more, left out)
@@ -375,7 +377,7 @@ engine_comparison:
       clamp_k_factor: 1.0         # clamp glue NRotBondedWallPrms normalK / bond normalK (Table 9: walls at the same normalK)
 
 stability:
-  # Numerical-stability sweep (issue 6; rules/stability.smk, docs/stability.md): short runs of the compression
+  # Numerical-stability sweep (rules/stability.smk, docs/stability.md): short runs of the compression
   # scene, one per case and dt factor, dt = factor x min(Eq. 21, YADE P-wave estimate) of the case's material
   # and the packing's radius range (the bonded network's bound is recorded, not applied). The other scene
   # keys (ramp, friction, criterion, ...) are those of uniaxial_compression.
@@ -413,7 +415,7 @@ calibration: {}
   # config/calibration_sandstone.yaml (snakemake calibrate --configfile config/calibration_identify.yaml).
 
 sample_size:
-  # The headline at the study's resolution (issue 21 item 4; rules/sample_size.smk, `snakemake sample_size`, not in the
+  # The headline at the study's resolution (rules/sample_size.smk, `snakemake sample_size`, not in the
   # default target; docs/sample_size.md): one set, elastic only, on GenGeo cylinders of Rmax/Rmin 10 whose radius is
   # `sizes` x Rmax (height 4 x radius, the study's 2:1), in YADE and ESyS; macro E / micro E extrapolated in
   # 1/(radius/Rmax) to the study's 16.7 (radius 50 mm, Rmax 3 mm). Packings: GenGeo at gengeo.defaults.

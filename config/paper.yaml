@@ -8,6 +8,7 @@
 # 2-core workstation (analysis/cost/throughput.csv); re-measure on the cluster's nodes before a large submission
 # (`python -m analysis.cost.estimate --measure`, about 15 minutes; threads: `python analysis/cost/bench_threads.py`).
 results_dir: results_paper
+tier: study                       # the study's packing sizes (every table's column `tier`)
 
 yade:
   checkpoint_minutes: 30          # runs of many hours save their state every 30 min and resume after a timeout
@@ -19,7 +20,7 @@ resources:
   # 1,440 min for the scenes that checkpoint (compression, stability sweep, Brazilian: a timed-out run resumes on
   # its rule's retries) and the whole of it for those that cannot (calving and its water, stretching, packings);
   # mem_mb = 1.25 x the largest job's memory (at least 500). Numbers below from the estimate of 22 Dec 2026
-  # (docs/cluster.md has the whole table; results/tables/estimate_check.md how far the model is from real runs).
+  # (docs/cluster.md has the whole table; results/tables/yade_model/estimate_check.md how far the model is from real runs).
   # threads: 1 everywhere. YADE's OpenMP at 2 threads against 1 (engine_model esys, analysis/cost/thread_speedup.csv,
   # 22 Dec 2026): 1.33 x on a 90,000-particle cylinder at the study's radii, 1.22 x on the study-size Brazilian disc,
   # i.e. 2 cores at an efficiency of 0.67 and 0.61 (the estimate suggests threads only from 0.7). For the compression

@@ -1,7 +1,7 @@
 $schema: "http://json-schema.org/draft-07/schema#"
 description: Configuration of the brittle-fracture workflow (config/config.yaml and its variants).
 type: object
-required: [results_dir, reference_dir, scenes, engine_model, esys_rule, yade, gengeo, resources, packings]
+required: [results_dir, reference_dir, scenes, tier, engine_model, esys_rule, yade, gengeo, resources, packings]
 additionalProperties: false
 definitions:
   fraction01: {type: number, exclusiveMinimum: 0, maximum: 1}
@@ -77,10 +77,15 @@ definitions:
 properties:
   results_dir: {type: string}
   reference_dir: {type: string}
+  tables_only: {type: boolean, description: "true: the rule files define no rule that packs or simulates, so that `snakemake tables` rebuilds every table and figure from the records on disk (make tables sets it; on the command line --config tables_only=True, as Snakemake reads booleans there; rules/common.smk)"}
   scenes:
     type: array
     items: {enum: [uniaxial_compression, brazilian, stretching, calving]}
     uniqueItems: true
+  tier:
+    type: string
+    pattern: "^[a-z][a-z0-9_]*$"
+    description: "the packing scale a config runs at (laptop: config.yaml, study: paper.yaml, smoke: the tests'; a name of lower-case letters, digits and _), stamped with engine_model on every table under results/tables"
   engine_model: {enum: [esys, yade], description: "the DEM model of every YADE scene: ESyS-Particle's (the study's engine) or YADE's own conventions"}
   esys_rule:
     type: object

@@ -1,6 +1,7 @@
 # Tiny variant of config.yaml for the integration tests: every implemented scene in minutes on 2 cores.
 # Only the keys that differ are given; Snakemake merges this over config/config.yaml.
 results_dir: results_smoke
+tier: smoke                       # the tiny packings of the tests (every table's column `tier`)
 
 packings:
   uniaxial_cylinder:

@@ -7,7 +7,7 @@ of their own) on Debian's system Python, so only the standard library, numpy and
 The record is the project's HDF5 record (yade_scripts/dem/records.py, imported, not copied): series in SI,
 attributes with params, engine 'esys-particle' and its version, dt and its bounds, status, stop_reason.
 
-Traps met here (docs of issue 12; /work/shared/notes/esys_gengeo_examples/README.txt):
+Traps met here (docs/DEVELOPING.md; /work/shared/notes/esys_gengeo_examples/README.txt):
 - any sim.* call after sim.run() hangs (run() shuts the workers down): scenes step with sim.runTimeStep()
   in a Python loop and end with sim.exit();
 - any Python exception in the master after LsmMpi() hangs the job: `run_guarded` catches it, calls

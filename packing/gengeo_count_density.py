@@ -1,8 +1,9 @@
-"""GenGeo's particle count per volume against its settings (issue 21 item 4: the study's ~100,000 particles).
+"""GenGeo's particle count per volume against its settings (the study's ~100,000 particles).
 
     /usr/bin/python3 packing/gengeo_count_density.py --dims 0.025 0.1 --radius-range 7.5e-4 7.5e-3 --seed 1 \
         --insert-fails 10 30 100 300 1000 --old-seeding 0 1 --study-dims 0.05 0.2 --study-radius-range 3e-4 3e-3 \
-        --csv results/tables/gengeo_count_density.csv --md results/tables/gengeo_count_density.md
+        --csv results/tables/gengeo_count_density.csv --md results/tables/gengeo_count_density.md \
+        --provenance '{"engine_model": "none", "tier": "laptop"}'
 
 The study states about 100,000 particles for its cylinder (diameter 10 cm, height 20 cm, radii 0.3-3 mm); GenGeo at
 Appendix B's settings (insertFails 1000, maxIter 1000, tolerance 1e-6) gives several times that at that size. This
@@ -23,6 +24,7 @@ density at a fixed insert_fails is not the same at every volume (it falls with t
 """
 import argparse
 import ctypes
+import json
 import math
 import os
 import sys
@@ -52,6 +54,8 @@ def parse(argv=None):
                    help="also pack the study's own cylinder at these insert_fails (new seeding): counts unscaled")
     p.add_argument("--csv", required=True)
     p.add_argument("--md", required=True)
+    p.add_argument("--provenance", required=True, type=json.loads, metavar="JSON",
+                   help="what made the table, {engine_model, tier}: its first columns (analysis/tables.py)")
     return p.parse_args(argv)
 
 
@@ -95,6 +99,7 @@ def main(argv=None):
 
 
 def write(rows, a):
+    rows = [{**a.provenance, **r} for r in rows]  # the stamp first, as analysis/tables.py write_table puts it
     cols = list(rows[0])
     os.makedirs(os.path.dirname(os.path.abspath(a.csv)), exist_ok=True)
     fmt = {float: lambda v: f"{v:.4g}"}

@@ -10,9 +10,9 @@ from plan.scenes import SCENES
 
 
 # Earlier studies whose claims tables are kept as they were committed (results/tables/<folder>/), oldest first: the
-# last run on our grown packings, the last on GenGeo's with YADE's own conventions (engine_model yade, issue 20), and
-# the last on the study's model with the R^2- and count-based tests and no uncertainty (before issue 21), the last
-# with the planar calving scene and one-particle receivers (before issue 22).
+# last run on our grown packings, the last on GenGeo's with YADE's own conventions (engine_model yade), and
+# the last on the study's model with the R^2- and count-based tests and no uncertainty, the last
+# with the planar calving scene and one-particle receivers (docs/history.md tells each stage).
 CLAIMS_STAGES = (("grown packer", "grown_packer"), ("YADE model", "yade_model"), ("ESyS model", "esys_model"),
                  ("planar calving", "planar_calving"))
 MODEL_LABELS = {"esys": "now", "yade": "YADE model now"}
@@ -61,7 +61,13 @@ def leave_out_inputs(config):
 
 
 def readings(config):
-    """The unit readings this project uses for the study's numbers (a changed reading reruns the audit)."""
-    from analysis.study_settings_audit import readings_from_config
-
-    return readings_from_config(config)
+    """The unit readings this project uses for the study's numbers (config keys), as a flat dict: the audit of the
+    study's own time steps reads them (a changed reading reruns it)."""
+    return {
+        "compression_young_to_Pa": config["uniaxial_compression"]["units"]["young_to_Pa"],
+        "brazilian_young_to_Pa": config["brazilian"]["units"]["young_to_Pa"],
+        "brazilian_density": config["brazilian"]["density"],
+        "stretching_modulus_to_Pa": config["stretching"]["units"]["modulus_to_Pa"],
+        "stretching_density": config["stretching"]["density_kg_m3"],
+        "calving_project_ice_young_Pa": config["calving"]["ice"]["young_Pa"],
+    }

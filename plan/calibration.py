@@ -2,15 +2,16 @@
 
 Per calibration <name> and batch (iter0, iter1, ..., truth, verify) the files live in results/calibration/<name>/<batch>/:
 samples.csv (GrainLearning's proposal after the pre-flight; checkpoint), runs/<scene>/<sample>.h5 (the scenes' own
-rules), outputs.csv (the macro values), weights.csv and state.json (GrainLearning's update; checkpoint). What needs
-Snakemake's checkpoints (which samples a batch has, when the iterations stop) stays in rules/common.smk; the rest is here.
+rules), outputs.csv (the macro values), weights.csv and state.json (GrainLearning's update; checkpoint). Only the
+lookups of Snakemake's checkpoints (a batch's samples.csv, an iteration's state.json) stay in rules/common.smk.
 """
+import json
 import os
 
 import pandas as pd
 
-from analysis.calibration_spec import calibrated, resolved, scenes_of
 from plan import brazilian, uniaxial_compression
+from plan.calibration_spec import calibrated, resolved, scenes_of
 from plan.config import figure, in_root, results, table
 
 SCENE_PACKING_KEYS = {"uniaxial_compression": "compression_packing", "brazilian": "brazilian_packing"}
@@ -133,6 +134,19 @@ def update_inputs(config, name, batch):
     if k:
         inputs["previous_state"] = folder(config, name, f"iter{k - 1}", "state.json")
     return inputs
+
+
+def iterations_until_stop(config, name, state_file):
+    """Iterations 0..K of a calibration, K the first whose GrainLearning update met the stop rule (its state.json) or
+    the last of `max_iterations`. `state_file(k)` gives iteration k's state.json once its update ran (in the workflow:
+    Snakemake's checkpoint, which postpones the planning of what follows until then)."""
+    ks = []
+    for k in range(calibrations(config)[name]["max_iterations"]):
+        ks.append(k)
+        with open(state_file(k)) as f:
+            if json.load(f)["stop"]:
+                break
+    return ks
 
 
 def posterior_inputs(config, name, iterations):

@@ -1,4 +1,4 @@
-"""The ice cohesion from the study's three design goals (issue 22 item 2; rules/calving_cohesion.smk, `snakemake
+"""The ice cohesion from the study's three design goals (rules/calving_cohesion.smk, `snakemake
 calving_cohesion`, not in the default target; docs/calving_cohesion.md): the calving scenarios `scenarios` of the
 default study, each at every cohesion of `cohesions_Pa`, everything else the scenario's own (plan.calving.run_params)
 except that a run stops `after_impact_s` after the impact. analysis/calving_cohesion.py reads the goals off the records

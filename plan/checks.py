@@ -150,6 +150,14 @@ def validate_config(config, ladder=True):
         problems += claims.problems(config)
     if problems:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(problems))
+    # A study of one's own that inherits config.yaml's seed-scatter cases runs a default case of its own: said at
+    # start, beside Snakemake's own lines (stderr: a dry run's job list on stdout stays as it is).
+    import sys
+
+    from plan import uncertainty
+
+    for note in uncertainty.notes(config):
+        print(f"note: {note}", file=sys.stderr)
 
 
 def empty_volume_problems(name, shape, dims, rmin):
@@ -168,7 +176,7 @@ def empty_volume_problems(name, shape, dims, rmin):
 
 
 # ------------------------------------------------------------------------------------------------
-# Time-step pre-flight (issue 6): the study's bound (Eq. 21) and YADE's P-wave estimate for each run's
+# Time-step pre-flight: the study's bound (Eq. 21) and YADE's P-wave estimate for each run's
 # stiffest material and smallest particle, before any job starts. The YADE scripts check again
 # (dem.time_step.choose_time_step) and may only lower dt further (the bonded network's bound).
 
@@ -271,7 +279,7 @@ def calibration_problems(config):
     truth set) and one uncertainty; prior ranges have min < max (their bounds: config/schema.yaml); each micro
     parameter is either calibrated or fixed (density always fixed); truth names a parameter set; the packings
     named are cylinders."""
-    from analysis.calibration_spec import MATERIAL, TARGET_SCENES, calibrated, target_list
+    from plan.calibration_spec import MATERIAL, TARGET_SCENES, calibrated, target_list
 
     problems = []
     packings = config.get("packings") or {}

@@ -115,3 +115,14 @@ def engine_model_params(config):
             "esys_rule_index_growth_near": rule["index_growth_near"], "esys_rule_near_steps": rule["near_steps"],
             "esys_rule_safety": rule["safety"], "esys_rule_margin": rule["margin"],
             "esys_rule_max_interval": rule["max_interval"]}
+
+
+# What a table made from no engine run says in its engine_model column (packings, GenGeo counts, the settings audit).
+NO_ENGINE = "none"
+
+
+def table_provenance(config, engine=True):
+    """What made a table under results/tables: the DEM model of the YADE runs it reads (`engine_model`; NO_ENGINE for
+    a table made from no engine run, engine=False) and the packing tier of the config (`tier`). Every table carries
+    both as columns (analysis/tables.py write_table), and a table script refuses a record of another model."""
+    return {"engine_model": config["engine_model"] if engine else NO_ENGINE, "tier": config["tier"]}

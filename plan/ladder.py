@@ -2,6 +2,9 @@
 (particle size, dt fraction, loading rate) one at a time, plus the finest rung of all three at once (the
 reference) and the base rung on packings of other seeds (the scatter between realizations).
 """
+import hashlib
+import os
+
 from plan.config import figure, results, table
 from plan.packings import resolved, spec_file
 
@@ -130,3 +133,20 @@ def outputs(config):
         return []
     return ([table(config, name, ext) for name in ("error_vs_runtime", "error_vs_runtime_cheapest") for ext in ("csv", "md")]
             + [figure(config, f"error_vs_runtime_{scene}") for scene in scenes(config)])
+
+
+def table_on_disk(config):
+    """The error-against-run-time table as `snakemake ladder` left it on disk, or '' (none made yet, or no ladder):
+    the table scripts whose claims carry the ladder's resolution error read it. Not an input of theirs, so that the
+    default target never runs the ladder; `table_digest` makes a rerun ladder rerun them."""
+    path = outputs(config)[0] if outputs(config) else ""
+    return path if path and os.path.exists(path) else ""
+
+
+def table_digest(config):
+    """The content hash of `table_on_disk` ('' without one): a param of the tables that read it."""
+    path = table_on_disk(config)
+    if not path:
+        return ""
+    with open(path, "rb") as f:
+        return hashlib.sha1(f.read()).hexdigest()[:12]

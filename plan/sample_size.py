@@ -1,4 +1,4 @@
-"""The headline at the study's resolution (issue 21 item 4; rules/sample_size.smk, `snakemake sample_size`): one
+"""The headline at the study's resolution (rules/sample_size.smk, `snakemake sample_size`): one
 compression parameter set, elastic only (a small strain cap), on GenGeo cylinders of Rmax/Rmin 10 whose radius is
 `sizes` x Rmax (height `height_over_radius` x radius, the study's 2:1), in YADE and in ESyS-Particle, so that macro E /
 micro E can be read against cylinder radius / Rmax and extrapolated to the study's 16.7 (radius 50 mm, Rmax 3 mm).

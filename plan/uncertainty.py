@@ -5,8 +5,15 @@ claim's uncertainty is made of (analysis/uncertainty.py, analysis/claim_stats.py
 A case is a run id of its scene (a compression set, a Brazilian disc's packing, a stretching run, a calving
 scenario); each seed of `uncertainty.seeds` repacks the scene's packing(s) with that seed, everything else equal.
 Calving repacks the ice only (the water is the default study's settled tank: a new tank costs its own settling).
+
+A study of one's own (its own parameter sets, discs, models or scenarios) with no `uncertainty:` block of its own
+inherits config.yaml's, which names the study's runs: those of them this config does not run are left out, and where
+none of a scene's is left the scatter takes a default case of the config's own runs and says so (`notes`, printed
+when the config is checked). An `uncertainty:` block that names runs of the config is taken as it is.
 """
-from plan.config import enabled, results, table
+import functools
+
+from plan.config import enabled, load, results, table
 
 
 def section(config):
@@ -22,11 +29,66 @@ def scenes(config):
 
     if not seeds(config):
         return []
-    return [s for s in SCENES if section(config).get(s) and enabled(config, s)]
+    return [s for s in SCENES if enabled(config, s) and cases(config, s)]
 
 
 def cases(config, scene):
-    return [str(c) for c in section(config).get(scene, [])]
+    """The scene's cases: those the section names, the study's runs this config does not run left out (`_resolved`)."""
+    return _resolved(config, scene)[0]
+
+
+@functools.lru_cache(maxsize=None)
+def _study_runs(scene):
+    """The runs of config.yaml's study: what the shipped configs' `uncertainty:` blocks name."""
+    from plan.scenes import SCENES
+
+    return tuple(SCENES[scene].runs(load(), every=True))
+
+
+def default_case(config, scene):
+    """The case of a study of one's own whose `uncertainty:` block names none of its runs: the middle one of the
+    scene's runs, in the config's order (one's own CSV's rows, discs, models, scenarios). The other cases take the
+    scene's pooled relative scatter (analysis/uncertainty.py); the middle of a sweep stands for its range better than
+    an end of it, and a list of one or two gives its first."""
+    from plan.scenes import SCENES
+
+    runs = SCENES[scene].runs(config)
+    return runs[(len(runs) - 1) // 2] if runs else None
+
+
+def _resolved(config, scene):
+    """(cases, note): the cases the section names, less the study's runs this config does not run (a block inherited
+    from config.yaml by a study of one's own); where that leaves none, the default case. `note` says what was done
+    (None when the section is taken as it is). A name that is no run of the study nor of the config stays: `problems`
+    refuses it."""
+    from plan.scenes import SCENES
+
+    named = [str(c) for c in section(config).get(scene, [])]
+    runs = SCENES[scene].runs(config)
+    inherited = [c for c in named if c not in runs and c in _study_runs(scene)]
+    if not inherited:
+        return named, None
+    kept = [c for c in named if c not in inherited]
+    where = (f"config key 'uncertainty.{scene}' names {', '.join(inherited)}: the study's runs (config.yaml), "
+             f"which this config does not run")
+    choose = f"'uncertainty.{scene}: [...]' names others, [] none"
+    if kept:
+        return kept, f"seed scatter of {scene}: {where}; it takes {', '.join(kept)} only ({choose})"
+    case = default_case(config, scene)
+    if case is None:
+        return [], f"seed scatter of {scene}: {where}, and this config runs none: no seed scatter"
+    which = "its only run" if len(runs) == 1 else f"the middle one of its {len(runs)} runs, in their order"
+    return [case], f"seed scatter of {scene}: {where}; it takes {case} instead, {which} ({choose})"
+
+
+def notes(config):
+    """What the seed scatter took in place of the section's cases (see `_resolved`), one line a scene."""
+    from plan.scenes import SCENES
+
+    if not seeds(config):
+        return []
+    out = [_resolved(config, s)[1] for s in SCENES if enabled(config, s)]
+    return [note for note in out if note]
 
 
 def packing_name(config, scene, case):

@@ -26,7 +26,7 @@ PARAMETER_SET_RANGES = {
     "tan_angle": (None, None, "[0, inf)"),
 }
 PARAMETER_SET_COLUMNS = ["set_id", "density_kg_m3", "micro_young", "micro_poisson", "micro_cohesion", "tan_angle"]
-FIGURES = ("stress_strain_940", "stress_strain_2260", "energy_shares", "micro_vs_macro_young")
+FIGURES = ("energy_shares", "micro_vs_macro_young")   # and one stress-strain figure per density: stress_strain_figures
 
 
 @functools.lru_cache(maxsize=8)
@@ -62,6 +62,18 @@ def parameter_sets(config, selected=True):
     if unknown:
         raise ConfigError(f"config key 'uniaxial_compression.sets': {unknown} are not set_id values of {path}")
     return table.loc[sets]
+
+
+def densities(config):
+    """The densities (kg/m3) of the chosen sets, ascending: one stress-strain figure each."""
+    chosen = runs(config)
+    return sorted({float(d) for d in parameter_sets(config).loc[chosen].density_kg_m3}) if chosen else []
+
+
+def stress_strain_figures(config):
+    """uniaxial_stress_strain_<density>.png per density of the chosen sets, as analysis/uniaxial_tables.py names
+    them (the density formatted with '{:g}': 940, 2260, 1500.5)."""
+    return [figure(config, f"uniaxial_stress_strain_{d:g}") for d in densities(config)]
 
 
 def runs(config, every=False):
@@ -123,4 +135,4 @@ def records(config):
 def outputs(config):
     tables = [table(config, f"uniaxial_{name}", ext) for name in ("micro_macro", "energy_shares") for ext in ("csv", "md")]
     tables += claims_tables(config, PREFIX)
-    return tables + [figure(config, f"uniaxial_{name}") for name in FIGURES]
+    return tables + stress_strain_figures(config) + [figure(config, f"uniaxial_{name}") for name in FIGURES]

@@ -11,9 +11,10 @@ rule study_settings_audit:
                                     "table7_uniaxial_kinetic_energy_shares.csv", "table10_stretching_k_to_young.csv"),
         code=["analysis/study_settings_audit.py", "yade_scripts/bounds.py"],  # the bounds the runs use
     output:
-        table=f"{RESULTS}/tables/study_settings_audit.csv",
+        table=report(f"{RESULTS}/tables/study_settings_audit.csv", caption="../report/tables/study_settings_audit.rst", category="7 Audits", subcategory="tables"),
         md=f"{RESULTS}/tables/study_settings_audit.md",
     params:
+        provenance=to_json(table_provenance(config, engine=False)),
         python=PYTHON,
         reference=lambda wildcards, input: os.path.dirname(input.study[0]),
         tables=lambda wildcards, output: os.path.dirname(output.table),
@@ -26,7 +27,7 @@ rule study_settings_audit:
         **resources_for("tables"),
     shell:
         "{params.python} -m analysis.study_settings_audit --reference {params.reference}"
-        " --tables {params.tables} --readings {params.readings:q} > {log} 2>&1"
+        " --tables {params.tables} --readings {params.readings:q} --provenance {params.provenance:q} > {log} 2>&1"
 
 
 rule leave_out_savings:
@@ -63,17 +64,18 @@ rule leave_out_savings:
 
 rule claims_before_after:
     # Every claim's verdict through the kept stages (the grown packings; GenGeo's with YADE's own conventions, kept in
-    # tables/grown_packer/ and tables/yade_model/; the R^2- and count-based tests before issue 21 in tables/esys_model/;
-    # the planar calving scene before issue 22 in tables/planar_calving/) beside today's (issues 11, 20, 21, 22): a
-    # verdict that moves is a finding.
+    # tables/grown_packer/ and tables/yade_model/; the R^2- and count-based tests before the seed scatter in
+    # tables/esys_model/; the planar calving scene in tables/planar_calving/) beside today's (docs/history.md tells
+    # each stage): a verdict that moves is a finding.
     input:
         before=lambda wildcards: audit.claims_inputs(config)[0],
         after=lambda wildcards: audit.claims_inputs(config)[1],
         code="analysis/claims_change.py",
     output:
-        table=f"{RESULTS}/tables/claims_before_after.csv",
+        table=report(f"{RESULTS}/tables/claims_before_after.csv", caption="../report/tables/claims_before_after.rst", category="7 Audits", subcategory="tables"),
         md=f"{RESULTS}/tables/claims_before_after.md",
     params:
+        provenance=to_json(table_provenance(config)),
         python=PYTHON,
         stages=lambda wildcards: " ".join(f"--stage '{label}={folder}'" for label, folder in audit.claims_stages(config)),
         after=lambda wildcards, input: os.path.dirname(input.after[0]),
@@ -84,4 +86,4 @@ rule claims_before_after:
         **resources_for("tables"),
     shell:
         "{params.python} -m analysis.claims_change {params.stages} --after {params.after} --after-label {params.label:q}"
-        " --tables {params.after} > {log} 2>&1"
+        " --tables {params.after} --provenance {params.provenance:q} > {log} 2>&1"

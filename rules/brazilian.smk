@@ -38,18 +38,19 @@ rule brazilian_tables:
         scatter=get_seed_scatter,
         tiers=claims.tier_inputs(config, "brazilian"),
     output:
-        scaling=f"{RESULTS}/tables/brazilian_scaling.csv",
+        scaling=report(f"{RESULTS}/tables/brazilian_scaling.csv", caption="../report/tables/brazilian_scaling.rst", category="3 Brazilian test", subcategory="tables"),
         scaling_md=f"{RESULTS}/tables/brazilian_scaling.md",
-        claims=f"{RESULTS}/tables/brazilian_claims.csv",
+        claims=report(f"{RESULTS}/tables/brazilian_claims.csv", caption="../report/tables/brazilian_claims.rst", category="3 Brazilian test", subcategory="tables"),
         claims_md=f"{RESULTS}/tables/brazilian_claims.md",
         designs=f"{RESULTS}/tables/brazilian_claims_designs.csv",
-        load_figure=f"{RESULTS}/figures/brazilian_load_displacement.png",
-        bonds_figure=f"{RESULTS}/figures/brazilian_broken_bonds.png",
-        energy_figure=f"{RESULTS}/figures/brazilian_energies.png",
-        gamma_figure=f"{RESULTS}/figures/brazilian_gamma.png",
-        scaling_figure=f"{RESULTS}/figures/brazilian_scaling.png",
-        disc_figure=f"{RESULTS}/figures/brazilian_broken_disc.png",
+        load_figure=report(f"{RESULTS}/figures/brazilian_load_displacement.png", caption="../report/figures/brazilian_load_displacement.rst", category="3 Brazilian test", subcategory="figures"),
+        bonds_figure=report(f"{RESULTS}/figures/brazilian_broken_bonds.png", caption="../report/figures/brazilian_broken_bonds.rst", category="3 Brazilian test", subcategory="figures"),
+        energy_figure=report(f"{RESULTS}/figures/brazilian_energies.png", caption="../report/figures/brazilian_energies.rst", category="3 Brazilian test", subcategory="figures"),
+        gamma_figure=report(f"{RESULTS}/figures/brazilian_gamma.png", caption="../report/figures/brazilian_gamma.rst", category="3 Brazilian test", subcategory="figures"),
+        scaling_figure=report(f"{RESULTS}/figures/brazilian_scaling.png", caption="../report/figures/brazilian_scaling.rst", category="3 Brazilian test", subcategory="figures"),
+        disc_figure=report(f"{RESULTS}/figures/brazilian_broken_disc.png", caption="../report/figures/brazilian_broken_disc.rst", category="3 Brazilian test", subcategory="figures"),
     params:
+        provenance=to_json(table_provenance(config)),
         python=PYTHON,
         scatter=scatter_arg,
         tiers=claims.tier_args(config, "brazilian"),
@@ -66,4 +67,4 @@ rule brazilian_tables:
     shell:
         "{params.python} -m analysis.brazilian_tables --records {input.records}"
         " --tables {params.tables} --figures {params.figures} {params.scatter} {params.ladder}"
-        " {params.tiers} > {log} 2>&1"
+        " {params.tiers} --provenance {params.provenance:q} > {log} 2>&1"

@@ -1,4 +1,4 @@
-# Calibration (issue 13, docs/calibration.md): micro parameters from a material's macro properties, GrainLearning
+# Calibration (docs/calibration.md): micro parameters from a material's macro properties, GrainLearning
 # proposing each iteration's samples, the scenes' own rules running them. `snakemake calibrate` runs every calibration
 # of config `calibration:` (none by default: --configfile config/calibration_identify.yaml, ..._sandstone.yaml).
 #
@@ -95,6 +95,7 @@ rule calibration_collect:
     wildcard_constraints:
         batch=r"iter\d+|truth|verify",
     params:
+        provenance=to_json(table_provenance(config)),
         python=PYTHON,
         spec=get_calibration_step_spec("targets", "scenes", "fixed"),
         samples=lambda wildcards, input: f"--samples {input.samples}" if "samples" in input.keys() else "",
@@ -107,7 +108,7 @@ rule calibration_collect:
         **resources_for("calibration_step"),
     shell:
         "{params.python} -m analysis.calibration collect --spec {params.spec:q} {params.samples}"
-        " --records {params.records} --out {output.outputs} > {log} 2>&1"
+        " --records {params.records} --out {output.outputs} --provenance {params.provenance:q} > {log} 2>&1"
 
 
 rule calibration_targets:
@@ -163,7 +164,8 @@ rule calibration_posterior:
     output:
         iterations=f"{CALIB}/{{name}}/iterations.csv",
         posterior=f"{CALIB}/{{name}}/posterior.csv",
-        figure=report(f"{RESULTS}/figures/calibration_{{name}}.png", category="Calibration"),
+        figure=report(f"{RESULTS}/figures/calibration_{{name}}.png", caption="../report/figures/calibration.rst",
+                      category="9 Calibration", subcategory="figures"),
     params:
         python=PYTHON,
         spec=get_calibration_step_spec("samples", "max_iterations", "truth_material", "ess_target", "seed",
@@ -207,9 +209,11 @@ rule calibration_table:
         unpack(get_calibration_table_inputs),
         code=["analysis/calibration.py", "analysis/tables.py"],
     output:
-        table=report(f"{RESULTS}/tables/calibration_{{name}}.csv", category="Calibration"),
+        table=report(f"{RESULTS}/tables/calibration_{{name}}.csv", caption="../report/tables/calibration.rst",
+                     category="9 Calibration", subcategory="tables"),
         table_md=f"{RESULTS}/tables/calibration_{{name}}.md",
     params:
+        provenance=to_json(table_provenance(config)),
         python=PYTHON,
         spec=get_calibration_step_spec("samples", "truth", "scenes"),
         targets=calibration_input("targets"),
@@ -225,4 +229,4 @@ rule calibration_table:
     shell:
         "{params.python} -m analysis.calibration table --spec {params.spec:q} --targets {params.targets}"
         " --posterior {params.posterior} --iterations {params.iterations} --verify {params.verify}"
-        " --csv {output.table} --md {output.table_md} > {log} 2>&1"
+        " --csv {output.table} --md {output.table_md} --provenance {params.provenance:q} > {log} 2>&1"

@@ -64,15 +64,24 @@ rule calving_tables:
         scatter=get_seed_scatter,
         tiers=claims.tier_inputs(config, "calving"),
     output:
-        receivers=f"{RESULTS}/tables/calving_receivers.csv",
+        receivers=report(f"{RESULTS}/tables/calving_receivers.csv", caption="../report/tables/calving_receivers.rst", category="5 Glacier calving", subcategory="tables"),
         receivers_md=f"{RESULTS}/tables/calving_receivers.md",
-        impact=f"{RESULTS}/tables/calving_impact.csv",
+        impact=report(f"{RESULTS}/tables/calving_impact.csv", caption="../report/tables/calving_impact.rst", category="5 Glacier calving", subcategory="tables"),
         impact_md=f"{RESULTS}/tables/calving_impact.md",
-        claims=f"{RESULTS}/tables/calving_claims.csv",
+        claims=report(f"{RESULTS}/tables/calving_claims.csv", caption="../report/tables/calving_claims.rst", category="5 Glacier calving", subcategory="tables"),
         claims_md=f"{RESULTS}/tables/calving_claims.md",
         designs=f"{RESULTS}/tables/calving_claims_designs.csv",
-        figures=calving.figures(config),
+        # plan.calving.figures(config): the summary figures first (the params below read their folder), then per scenario
+        figures=[report(f"{RESULTS}/figures/calving_{name}.png", caption=f"../report/figures/calving_{name}.rst",
+                        category="5 Glacier calving", subcategory="figures") for name in calving.SUMMARY_FIGURES],
+        seismograms=[report(f"{RESULTS}/figures/calving_seismograms_{scenario}.png",
+                            caption="../report/figures/calving_seismograms.rst", category="5 Glacier calving",
+                            subcategory="seismograms per scenario") for scenario in calving.scenarios(config)],
+        snapshots=[report(f"{RESULTS}/figures/calving_snapshots_{scenario}.png",
+                          caption="../report/figures/calving_snapshots.rst", category="5 Glacier calving",
+                          subcategory="snapshots per scenario") for scenario in calving.scenarios(config)],
     params:
+        provenance=to_json(table_provenance(config)),
         reference=lambda wildcards, input: os.path.dirname(input.study[0]),
         tables=lambda wildcards, output: os.path.dirname(output.claims),
         figures=lambda wildcards, output: os.path.dirname(output.figures[0]),
@@ -92,4 +101,4 @@ rule calving_tables:
         "{params.python} -m analysis.calving_tables --records {input.records} --reference {params.reference}"
         " --tables {params.tables} --figures {params.figures}"
         " --main-event-fraction {params.main_event_fraction} --onset-fraction {params.onset_fraction} {params.scatter} {params.ladder}"
-        " {params.tiers} > {log} 2>&1"
+        " {params.tiers} --provenance {params.provenance:q} > {log} 2>&1"

@@ -1,4 +1,4 @@
-# The ice cohesion from the study's three design goals (issue 22 item 2; docs/calving_cohesion.md): calving scenarios
+# The ice cohesion from the study's three design goals (docs/calving_cohesion.md): calving scenarios
 # at each cohesion of `calving_cohesion`, by the calving run rule itself, stopped `after_impact_s` after the impact; the
 # table says which cohesions meet all three goals in every scenario and which one calving.ice.cohesion_Pa takes.
 # `snakemake calving_cohesion` (not in the default target). Runs and parameters: plan/calving_cohesion.py.
@@ -32,6 +32,7 @@ rule calving_cohesion_table:
         table=f"{RESULTS}/tables/calving_cohesion.csv",
         table_md=f"{RESULTS}/tables/calving_cohesion.md",
     params:
+        provenance=to_json(table_provenance(config)),
         python=PYTHON,
     log:
         f"{RESULTS}/logs/calving_cohesion_table.log",
@@ -41,10 +42,10 @@ rule calving_cohesion_table:
         **resources_for("tables"),
     shell:
         "{params.python} -m analysis.calving_cohesion --records {input.records} --out {output.table}"
-        " --md {output.table_md} > {log} 2>&1"
+        " --md {output.table_md} --provenance {params.provenance:q} > {log} 2>&1"
 
 
 rule calving_cohesion:
     # `snakemake calving_cohesion`: the runs and the table (not in the default target)
     input:
-        calving_cohesion_targets(),
+        calving_cohesion_targets,

@@ -8,9 +8,10 @@ rule claims_summary:
         claims=claims.scene_tables(config),
         code=["analysis/claims/summary.py", "analysis/claims/record.py"],
     output:
-        table=f"{RESULTS}/tables/claims_summary.csv",
+        table=report(f"{RESULTS}/tables/claims_summary.csv", caption="../report/tables/claims_summary.rst", category="1 Claims summary", subcategory="tables"),
         md=f"{RESULTS}/tables/claims_summary.md",
     params:
+        provenance=to_json(table_provenance(config)),
         python=PYTHON,
     log:
         f"{RESULTS}/logs/claims_summary.log",
@@ -19,7 +20,8 @@ rule claims_summary:
     resources:
         **resources_for("tables"),
     shell:
-        "{params.python} -m analysis.claims.summary --claims {input.claims} --table {output.table} > {log} 2>&1"
+        "{params.python} -m analysis.claims.summary --claims {input.claims} --table {output.table}"
+        " --provenance {params.provenance:q} > {log} 2>&1"
 
 
 rule claims_power:
@@ -32,9 +34,10 @@ rule claims_power:
         code=["analysis/claims/power.py", "analysis/claims/cost.py", *sorted(glob.glob("analysis/cost/*.py")),
               *sorted(glob.glob("analysis/cost/*.csv"))],
     output:
-        table=f"{RESULTS}/tables/claims_power.csv",
+        table=report(f"{RESULTS}/tables/claims_power.csv", caption="../report/tables/claims_power.rst", category="6 Seed scatter and power", subcategory="tables"),
         md=f"{RESULTS}/tables/claims_power.md",
     params:
+        provenance=to_json(table_provenance(config)),
         python=PYTHON,
         scatter=lambda wildcards, input: f"--scatter {input.scatter}" if input.scatter else "",
         config=" ".join(["config/config.yaml", *(os.path.relpath(str(f), workflow.basedir) for f in workflow.overwrite_configfiles)]),  # the run's own (--config aside)
@@ -47,4 +50,5 @@ rule claims_power:
         **resources_for("tables"),
     shell:
         "{params.python} -m analysis.claims.power --designs {input.designs} {params.scatter}"
-        " --config {params.config} --study-config {params.study_scale} --table {output.table} > {log} 2>&1"
+        " --config {params.config} --study-config {params.study_scale} --table {output.table}"
+        " --provenance {params.provenance:q} > {log} 2>&1"

@@ -6,12 +6,14 @@ import json
 import os
 import shutil
 import sys
+from functools import partial
 
 sys.path.insert(0, workflow.basedir)
 from plan import (audit, brazilian, calibration, calving, calving_cohesion, claims, engine_comparison, ladder,  # noqa: E402
                   packings, radius_ratio, sample_size, stability, stretching, uncertainty, uniaxial_compression)
 from plan.checks import require, validate_config  # noqa: E402
-from plan.config import enabled, resources, retries, threads, study_reference_files as reference_files  # noqa: E402
+from plan.config import (enabled, resources, retries, study_reference_files as reference_files, table_provenance,  # noqa: E402
+                         threads)
 from plan.scenes import SCENES, study_outputs as study_targets  # noqa: E402
 
 # The deferred rules (ladder, radius ratio, engine comparison, calibrate) are checked when their jobs are requested.
@@ -35,10 +37,18 @@ DEM_PACKAGE = sorted(os.path.relpath(p, workflow.basedir) for p in glob.glob(os.
 ESYS_SHARED = [os.path.relpath(p, workflow.basedir) for p in sorted(glob.glob(os.path.join(workflow.basedir, "esys_scripts", "*.py")))]
 ESYS_SHARED += list(engine_comparison.SHARED_MODULES)
 CALIB = f"{RESULTS}/calibration"
-# `snakemake tables`: the rule files leave out every rule that packs or simulates, so that the records and packings
-# are plain inputs: a missing one is an error, and nothing reruns whatever changed in scripts, params or
-# yade.executable (tests/test_tables_without_yade.py).
-TABLES_ONLY = "tables" in sys.argv[1:]
+# `make tables` (config tables_only): no rule packs or simulates, so records and packings are plain inputs (a missing
+# one is an error; nothing reruns whatever changed in scripts, params or yade.executable: test_tables_without_yade.py).
+# A config key: Snakemake reads the Snakefile before it knows the targets (workflow.dag_settings is set after).
+TABLES_ONLY = config["tables_only"]
+
+
+def tables_only_required(wildcards):
+    """Input function of the tables target; without tables_only its records would be made or rerun as any target's."""
+    if not TABLES_ONLY:
+        raise WorkflowError("`snakemake tables` rebuilds the tables from the records on disk only: add "
+                            "`--config tables_only=True` (make tables does)")
+    return []
 
 
 def to_json(params):
@@ -46,34 +56,18 @@ def to_json(params):
     return json.dumps(params, sort_keys=True)
 
 
-def resources_for(rule_name):
-    return resources(config, rule_name)
-
-
-def threads_for(rule_name):
-    return threads(config, rule_name)
+resources_for = partial(resources, config)  # resources_for(rule_name)
+threads_for = partial(threads, config)
 
 
 def retries_for(rule_name):
-    """The rule's retries in the Snakemake that submits jobs; none in a job's own Snakemake (a Slurm job step), where
-    a rule's `retries:` would otherwise rerun a run signalled before the time limit inside the same job, up to the
-    hard limit (tests/test_slurm_checkpoint.py: one attempt per Slurm job)."""
+    """The rule's retries in the Snakemake that submits jobs; none in a Slurm job step's own, where `retries:` would
+    rerun a run signalled before the time limit inside the same job (tests/test_slurm_checkpoint.py)."""
     return retries(config, rule_name) if workflow.is_main_process else None
 
 
-def packing_file(name, ext="h5"):
-    return packings.packing_file(config, name, ext)
-
-
+packing_file = partial(packings.packing_file, config)  # packing_file(name, ext="h5")
 PACKING_SPECS = packings.specs(config)  # packing id -> spec of every packing a rule may make (ladder rungs included)
-
-
-def get_packer_args(wildcards):
-    return packings.packer_args(PACKING_SPECS[wildcards.packing_id])
-
-
-def get_gengeo_args(wildcards):
-    return packings.gengeo_args(PACKING_SPECS[wildcards.packing_id])
 
 
 def scene_packing(scene, key="packing"):
@@ -86,101 +80,79 @@ def run_pattern(runs):
     return "|".join(runs) if runs else "no_runs"
 
 
+def plan_lookup(plan_function, *wildcard_names, study=None):
+    """Input or params function: `plan_function(config, *those wildcards)`, after the check of `study` if given (an
+    optional study of plan.checks.DEFERRED, checked only when one of its jobs is planned)."""
+    def lookup(wildcards):
+        if study:
+            require(study, config)
+        return plan_function(config, *(getattr(wildcards, name) for name in wildcard_names))
+    return lookup
+
+
+def params_of(plan_params, *wildcard_names, study=None):
+    """Params function: plan_lookup's parameters of a job as JSON."""
+    lookup = plan_lookup(plan_params, *wildcard_names, study=study)
+    return lambda wildcards: to_json(lookup(wildcards))
+
+
+get_packer_args = plan_lookup(lambda config, pid: packings.packer_args(PACKING_SPECS[pid]), "packing_id")
+get_gengeo_args = plan_lookup(lambda config, pid: packings.gengeo_args(PACKING_SPECS[pid]), "packing_id")
+
+
 # ------------------------------------------------------------------------------------------------
-# The scenes' runs: wildcards -> the plan's parameters
-
-
+# The scenes' runs, the stability sweep and the radius ratio: wildcards -> the plan's parameters
 def get_run_params(scene):
     """Params function of a scene's run rule whose wildcard is the run id (`run_id`; a new scene needs no adapter)."""
-    return lambda wildcards: to_json(SCENES[scene].run_params(config, wildcards.run_id))
+    return params_of(SCENES[scene].run_params, "run_id")
 
 
-def get_uniaxial_params(wildcards):
-    return to_json(uniaxial_compression.run_params(config, wildcards.set_id))
-
-
-def get_stretching_params(wildcards):
-    return to_json(stretching.run_params(config, f"{wildcards.model}_v{wildcards.vlabel}"))
-
-
-def get_calving_params(wildcards):
-    return to_json(calving.run_params(config, wildcards.scenario))
-
-
-def get_calving_settle_params(wildcards):
-    return to_json(calving.settle_params(config))
-
-
-def get_stability_params(wildcards):
-    return to_json(stability.run_params(config, wildcards.run))
-
-
-def get_radius_ratio_params(wildcards):
-    require("radius_ratio", config)
-    return to_json(radius_ratio.run_params(config, wildcards.packing, wildcards.set_id))
+get_uniaxial_params = params_of(uniaxial_compression.run_params, "set_id")
+get_stretching_params = params_of(lambda config, model, v: stretching.run_params(config, f"{model}_v{v}"), "model", "vlabel")
+get_calving_params = params_of(calving.run_params, "scenario")
+get_calving_settle_params = params_of(calving.settle_params)
+get_stability_params = params_of(stability.run_params, "run")
+get_radius_ratio_params = params_of(radius_ratio.run_params, "packing", "set_id", study="radius_ratio")
 
 
 # ------------------------------------------------------------------------------------------------
 # Ladder (rules/ladder.smk): every rung is its scene's own run rule on a scaled packing, dt fraction or rate
-
-
 def ladder_checked(wildcards=None):
     require("ladder", config)
     return []
 
 
 def get_ladder_packing(scene, which=0):
-    def packing(wildcards):
-        ladder_checked()
-        return ladder.packing_file(config, scene, wildcards.rung, which)
-    return packing
-
-
-def get_ladder_water(wildcards):
-    return ladder.water_settled(config, wildcards.rung)
+    return plan_lookup(lambda config, rung: ladder.packing_file(config, scene, rung, which), "rung", study="ladder")
 
 
 def get_ladder_params(scene):
-    def params(wildcards):
-        ladder_checked()
-        return to_json(ladder.run_params(config, scene, wildcards.rung))
-    return params
+    return params_of(lambda config, rung: ladder.run_params(config, scene, rung), "rung", study="ladder")
+
+
+def ladder_arg(wildcards=None):
+    """--ladder for the table scripts whose claims carry the ladder's resolution error ('' before `snakemake ladder`)."""
+    path = ladder.table_on_disk(config)
+    return f"--ladder {path}" if path else ""
+
+
+get_ladder_water = plan_lookup(ladder.water_settled, "rung")
+ladder_digest = plan_lookup(ladder.table_digest)  # a param of the tables that read --ladder: a rerun ladder reruns them
 
 
 # ------------------------------------------------------------------------------------------------
 # Seed scatter (rules/uncertainty.smk): a case of the default study on the packing of another seed
-
-
 def get_uncertainty_packing(scene):
-    return lambda wildcards: uncertainty.packing_file(config, scene, wildcards.case, int(wildcards.seed))
+    return plan_lookup(lambda config, case, seed: uncertainty.packing_file(config, scene, case, int(seed)), "case", "seed")
 
 
 def get_uncertainty_params(scene):
-    return lambda wildcards: to_json(uncertainty.run_params(config, scene, wildcards.case, int(wildcards.seed)))
+    return params_of(lambda config, case, seed: uncertainty.run_params(config, scene, case, int(seed)), "case", "seed")
 
 
-def get_seed_scatter(wildcards=None):
+def get_seed_scatter(wildcards):
     """The seed-scatter table every claims table reads ([] when the config asks for no seeds)."""
     return uncertainty.outputs(config)[:1]
-
-
-def ladder_arg(wildcards=None):
-    """--ladder for the table scripts whose claims carry the ladder's resolution error: the error-against-run-time
-    table as `snakemake ladder` left it on disk ('' without one). Not an input: the default target must not run the
-    ladder (ladder_digest makes a rerun ladder rerun these tables)."""
-    path = ladder.outputs(config)[0] if ladder.outputs(config) else ""
-    return f"--ladder {path}" if path and os.path.exists(path) else ""
-
-
-def ladder_digest(wildcards=None):
-    """The content hash of the ladder's table: a param, so that Snakemake's params trigger reruns a table that read it."""
-    import hashlib
-
-    path = ladder_arg().replace("--ladder ", "")
-    if not path:
-        return ""
-    with open(path, "rb") as f:
-        return hashlib.sha1(f.read()).hexdigest()[:12]
 
 
 def scatter_arg(wildcards, input):
@@ -190,45 +162,22 @@ def scatter_arg(wildcards, input):
 
 
 # ------------------------------------------------------------------------------------------------
-# Engine comparison (rules/engine_comparison.smk): every ESyS run goes through esys_scripts/launch.py, its ranks on
-# `workers` cores of their own (the master's MPI wait spins otherwise, one core more per job), killed whole after
-# timeout_minutes.
-
-ESYS_LAUNCH_PARAMS = {
-    "python": PYTHON,
-    "workers": lambda wildcards: engine_comparison.esys(config)["workers"],
-    "timeout": lambda wildcards: engine_comparison.esys(config)["timeout_minutes"],
-}
+# Engine comparison (rules/engine_comparison.smk): every ESyS run through esys_scripts/launch.py, its ranks on `workers`
+# cores of their own (the master's MPI wait spins otherwise, one core more per job), killed whole after timeout_minutes
+ESYS_LAUNCH_PARAMS = {"python": PYTHON, "workers": lambda wildcards: engine_comparison.esys(config)["workers"],
+                      "timeout": lambda wildcards: engine_comparison.esys(config)["timeout_minutes"]}
 ESYS_LAUNCH = ("{params.python} esys_scripts/launch.py --workers {params.workers} --timeout-minutes {params.timeout}"
                " {input.scene} --packing {input.packing} --params {params.run:q} --out {output.record} > {log} 2>&1")
-
-
-def get_esys_compression_params(wildcards):
-    require("engine_comparison", config)
-    return to_json(engine_comparison.compression_params(config, wildcards.packing, wildcards.set_id))
-
-
-def get_esys_brazilian_params(wildcards):
-    require("engine_comparison", config)
-    return to_json(engine_comparison.brazilian_params(config, wildcards.packing))
-
-
-def get_esys_stretching_params(wildcards):
-    require("engine_comparison", config)
-    return to_json(engine_comparison.stretching_params(config, f"{wildcards.model}_v{wildcards.vlabel}",
-                                                       wildcards.seed_tag))
-
-
-def get_esys_calving_params(wildcards):
-    require("engine_comparison", config)
-    return to_json(engine_comparison.calving_params(config, wildcards.scenario))
+get_esys_compression_params = params_of(engine_comparison.compression_params, "packing", "set_id", study="engine_comparison")
+get_esys_brazilian_params = params_of(engine_comparison.brazilian_params, "packing", study="engine_comparison")
+get_esys_stretching_params = params_of(lambda config, model, v, tag: engine_comparison.stretching_params(
+    config, f"{model}_v{v}", tag), "model", "vlabel", "seed_tag", study="engine_comparison")
+get_esys_calving_params = params_of(engine_comparison.calving_params, "scenario", study="engine_comparison")
 
 
 # ------------------------------------------------------------------------------------------------
-# Calibration (rules/calibration.smk): what depends on Snakemake's checkpoints (a batch's samples, when the
-# iterations stop) is here; everything else in plan/calibration.py.
-
-
+# Calibration (rules/calibration.smk): the lookups of Snakemake's checkpoints (a batch's samples, an iteration's
+# state) are here; everything else in plan/calibration.py.
 def calibration_samples_file(name, batch):
     """samples.csv of a batch, after its checkpoint ran (raises Snakemake's IncompleteCheckpointException before)."""
     if batch == "verify":
@@ -237,15 +186,9 @@ def calibration_samples_file(name, batch):
 
 
 def calibration_iterations(name):
-    """Iterations 0..K of a calibration: each one's GrainLearning update must have run (checkpoints) before the next
-    is planned; K is the first that met the stop rule (state.json) or the last of `max_iterations`."""
-    ks = []
-    for k in range(calibration.calibrations(config)[name]["max_iterations"]):
-        ks.append(k)
-        with open(checkpoints.calibration_update.get(name=name, batch=f"iter{k}").output.state) as f:
-            if json.load(f)["stop"]:
-                break
-    return ks
+    """The iterations up to the stop rule, each planned once the update before it ran (its checkpoint)."""
+    return calibration.iterations_until_stop(config, name, lambda k: checkpoints.calibration_update.get(
+        name=name, batch=f"iter{k}").output.state)
 
 
 def get_calibration_collect_inputs(wildcards):
@@ -265,9 +208,8 @@ def get_calibration_table_inputs(wildcards):
 
 
 def get_calibration_step_spec(*keys):
-    """Params function: the calibration spec's `keys` only (so that changing, e.g., the iteration limit reruns no
-    proposal and no run)."""
-    return lambda wildcards: to_json(calibration.step_spec(config, wildcards.name, keys))
+    """Params function: the spec's `keys` only (a changed iteration limit, e.g., reruns no proposal and no run)."""
+    return params_of(lambda config, name: calibration.step_spec(config, name, keys), "name")
 
 
 def get_calibration_packing(scene):
@@ -277,45 +219,28 @@ def get_calibration_packing(scene):
 def calibration_input(key):
     """Params function: input `key` as shell words ('' while a checkpoint it depends on has not run: a dry run)."""
     def words(wildcards, input):
-        if key not in input.keys():
-            return ""
-        value = getattr(input, key)
+        value = getattr(input, key) if key in input.keys() else ""
         return value if isinstance(value, str) else " ".join(value)
     return words
 
 
-def calibration_targets():
-    """What `snakemake calibrate` builds; without a calibration in the config it says how to give one (before any job)."""
-    if "calibrate" in sys.argv[1:]:
-        require("calibrate", config)
-    return calibration.outputs(config)
+# the input of the calibrate target (no other job needs it): planned and checked only when requested; without a
+# calibration in the config the check says how to give one
+calibration_targets = plan_lookup(calibration.outputs, study="calibrate")
 
 
 # ------------------------------------------------------------------------------------------------
-# Sample size (rules/sample_size.smk): the compression run rules (YADE's and ESyS's) on the study's cylinders by size
-
+# Sample size (rules/sample_size.smk) and the cohesion search (rules/calving_cohesion.smk): the compression run rules
+# (YADE's and ESyS's) on the study's cylinders by size; the calving run rule at the cohesions of `calving_cohesion`
 def get_sample_size_params(engine):
-    def params(wildcards):
-        require("sample_size", config)
-        return to_json(sample_size.run_params(config, engine, wildcards.packing_id, wildcards.set_id))
-    return params
+    return params_of(lambda config, pid, set_id: sample_size.run_params(config, engine, pid, set_id),
+                     "packing_id", "set_id", study="sample_size")
 
 
 def get_sample_size_packing(ext="h5"):
-    return lambda wildcards: sample_size.packing_file(config, wildcards.packing_id, ext)
+    return plan_lookup(lambda config, pid: sample_size.packing_file(config, pid, ext), "packing_id")
 
 
-# ------------------------------------------------------------------------------------------------
-# Cohesion search (rules/calving_cohesion.smk): the calving run rule at the cohesions of `calving_cohesion`
-
-
-def get_calving_cohesion_params(wildcards):
-    require("calving_cohesion", config)
-    return to_json(calving_cohesion.params_of(config, wildcards.scenario, wildcards.cohesion))
-
-
-def calving_cohesion_targets():
-    """What `snakemake calving_cohesion` builds; a section that does not fit the calving scene is refused first."""
-    if "calving_cohesion" in sys.argv[1:]:
-        require("calving_cohesion", config)
-    return calving_cohesion.outputs(config)
+get_calving_cohesion_params = params_of(calving_cohesion.params_of, "scenario", "cohesion", study="calving_cohesion")
+# the calving_cohesion target's, likewise: a section that does not fit the calving scene is refused before any job
+calving_cohesion_targets = plan_lookup(calving_cohesion.outputs, study="calving_cohesion")

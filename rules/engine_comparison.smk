@@ -1,4 +1,4 @@
-# The study's own engine beside YADE (issues 12, 20, 22): ESyS-Particle 2.3.5 runs of the compression, Brazilian,
+# The study's own engine beside YADE: ESyS-Particle 2.3.5 runs of the compression, Brazilian,
 # stretching and calving scenes on the same GenGeo packings (.geo) and parameters as the YADE runs, and on packings of
 # other seeds (`<packing>@s<seed>`, ESyS's scatter between realizations), one table with the study's, ESyS's and
 # YADE's numbers.
@@ -139,6 +139,7 @@ rule engine_comparison_table:
         table=f"{RESULTS}/tables/engine_comparison.csv",
         table_md=f"{RESULTS}/tables/engine_comparison.md",
     params:
+        provenance=to_json(table_provenance(config)),
         python=PYTHON,
         reference=lambda wildcards, input: os.path.dirname(input.study[0]),
         cases=lambda wildcards: json.dumps(engine_comparison.case_table(config)),
@@ -159,7 +160,7 @@ rule engine_comparison_table:
         "{params.python} -m analysis.engine_comparison {params.opt}"
         " --cases {params.cases:q} --young-fit {params.young_fit:q} --scatter {params.scatter:q}"
         " --reference {params.reference}"
-        " --csv {output.table} --md {output.table_md} > {log} 2>&1"
+        " --csv {output.table} --md {output.table_md} --provenance {params.provenance:q} > {log} 2>&1"
 
 
 rule engine_comparison:

@@ -1,4 +1,4 @@
-# Error against run time (issue 6): every ladder rung is its scene's own run rule with a scaled packing,
+# Error against run time: every ladder rung is its scene's own run rule with a scaled packing,
 # another dt fraction or loading rate (rungs and their parameters in plan/ladder.py).
 
 
@@ -95,12 +95,14 @@ rule error_vs_runtime:
         records=[ladder.records(config, scene) for scene in ladder.scenes(config)],
         code="analysis/error_vs_runtime.py",
     output:
-        table=f"{RESULTS}/tables/error_vs_runtime.csv",
+        table=report(f"{RESULTS}/tables/error_vs_runtime.csv", caption="../report/tables/error_vs_runtime.rst", category="8 Error against run time", subcategory="tables"),
         table_md=f"{RESULTS}/tables/error_vs_runtime.md",
-        cheapest=f"{RESULTS}/tables/error_vs_runtime_cheapest.csv",
+        cheapest=report(f"{RESULTS}/tables/error_vs_runtime_cheapest.csv", caption="../report/tables/error_vs_runtime_cheapest.rst", category="8 Error against run time", subcategory="tables"),
         cheapest_md=f"{RESULTS}/tables/error_vs_runtime_cheapest.md",
-        figures=[f"{RESULTS}/figures/error_vs_runtime_{scene}.png" for scene in ladder.scenes(config)],
+        figures=[report(f"{RESULTS}/figures/error_vs_runtime_{scene}.png", caption="../report/figures/error_vs_runtime.rst",
+                        category="8 Error against run time", subcategory="figures") for scene in ladder.scenes(config)],
     params:
+        provenance=to_json(table_provenance(config)),
         ladder=to_json(ladder.analysis_params(config)),
         benchmarks=f"{RESULTS}/benchmarks/ladder",
         tables=lambda wildcards, output: os.path.dirname(output.table),
@@ -114,7 +116,8 @@ rule error_vs_runtime:
         **resources_for("tables"),
     shell:
         "{params.python} -m analysis.error_vs_runtime --records {input.records} --ladder {params.ladder:q}"
-        " --benchmarks {params.benchmarks} --tables {params.tables} --figures {params.figures} > {log} 2>&1"
+        " --benchmarks {params.benchmarks} --tables {params.tables} --figures {params.figures}"
+        " --provenance {params.provenance:q} > {log} 2>&1"
 
 
 rule ladder:

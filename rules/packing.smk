@@ -58,9 +58,10 @@ rule packings_table:
         packings=[packing_file(name) for name in packings.tabled(config)],
         code=["analysis/packings_table.py", "analysis/tables.py"],
     output:
-        table=f"{RESULTS}/tables/packings.csv",
+        table=report(f"{RESULTS}/tables/packings.csv", caption="../report/tables/packings.rst", category="7 Audits", subcategory="tables"),
         table_md=f"{RESULTS}/tables/packings.md",
     params:
+        provenance=to_json(table_provenance(config, engine=False)),
         python=PYTHON,
         names=to_json(packings.table_names(config)),
     log:
@@ -71,4 +72,4 @@ rule packings_table:
         **resources_for("tables"),
     shell:
         "{params.python} -m analysis.packings_table --packings {input.packings} --names {params.names:q}"
-        " --csv {output.table} --md {output.table_md} > {log} 2>&1"
+        " --csv {output.table} --md {output.table_md} --provenance {params.provenance:q} > {log} 2>&1"

@@ -1,4 +1,4 @@
-# The radius-ratio question (issue 11): macro/micro E and macro nu of compression parameter sets on GenGeo
+# The radius-ratio question: macro/micro E and macro nu of compression parameter sets on GenGeo
 # cylinders of Rmax/Rmin 3, 5 and 10 (the study's 0.3-3.0 mm). Each run is the compression run rule on
 # another packing; parameters and outputs in plan/radius_ratio.py.
 
@@ -35,6 +35,7 @@ rule radius_ratio_tables:
         runs_md=f"{RESULTS}/tables/uniaxial_radius_ratio_runs.md",
         figure=f"{RESULTS}/figures/uniaxial_radius_ratio.png",
     params:
+        provenance=to_json(table_provenance(config)),
         python=PYTHON,
         reference=lambda wildcards, input: os.path.dirname(input.study[0]),
         tables=lambda wildcards, output: os.path.dirname(output.summary),
@@ -47,10 +48,10 @@ rule radius_ratio_tables:
         **resources_for("tables"),
     shell:
         "{params.python} -m analysis.radius_ratio --records {input.records} --reference {params.reference}"
-        " --tables {params.tables} --figures {params.figures} > {log} 2>&1"
+        " --tables {params.tables} --figures {params.figures} --provenance {params.provenance:q} > {log} 2>&1"
 
 
 rule radius_ratio:
-    # `snakemake radius_ratio`: the runs and the table (not in the default target; README gives its time)
+    # `snakemake radius_ratio`: the runs and the table (not in the default target; docs/uniaxial_compression.md gives its time)
     input:
         radius_ratio.outputs(config),

@@ -1,4 +1,4 @@
-# The headline at the study's resolution (issue 21 item 4): macro E / micro E of one elastic compression set on GenGeo
+# The headline at the study's resolution: macro E / micro E of one elastic compression set on GenGeo
 # cylinders of Rmax/Rmin 10 and growing radius / Rmax, in YADE (the compression run rule) and ESyS-Particle (the engine
 # comparison's ESyS rule), extrapolated to the study's 16.7; and GenGeo's count density against its settings.
 # `snakemake sample_size` (not in the default target; docs/sample_size.md). Runs and parameters: plan/sample_size.py.
@@ -53,6 +53,7 @@ if not TABLES_ONLY:
             table=f"{RESULTS}/tables/gengeo_count_density.csv",
             table_md=f"{RESULTS}/tables/gengeo_count_density.md",
         params:
+            provenance=to_json(table_provenance(config, engine=False)),
             python=GENGEO_PYTHON,
             args=lambda wildcards: sample_size.count_args(config),
         log:
@@ -63,7 +64,8 @@ if not TABLES_ONLY:
         resources:
             **resources_for("packing"),
         shell:
-            "{params.python} {input.script} {params.args} --csv {output.table} --md {output.table_md} > {log} 2>&1"
+            "{params.python} {input.script} {params.args} --csv {output.table} --md {output.table_md}"
+            " --provenance {params.provenance:q} > {log} 2>&1"
 
 
 rule sample_size_table:
@@ -82,6 +84,7 @@ rule sample_size_table:
         fit_md=f"{RESULTS}/tables/uniaxial_sample_size_fit.md",
         figure=f"{RESULTS}/figures/uniaxial_sample_size.png",
     params:
+        provenance=to_json(table_provenance(config)),
         python=PYTHON,
         reference=lambda wildcards, input: os.path.dirname(input.study[0]),
         settings=lambda wildcards: to_json(sample_size.analysis_params(config)),
@@ -94,7 +97,8 @@ rule sample_size_table:
     shell:
         "{params.python} -m analysis.sample_size --records {input.yade} {input.esys} --benchmarks {input.benchmarks}"
         " --reference {params.reference} --settings {params.settings:q}"
-        " --csv {output.table} --md {output.table_md} --figure {output.figure} > {log} 2>&1"
+        " --csv {output.table} --md {output.table_md} --figure {output.figure}"
+        " --provenance {params.provenance:q} > {log} 2>&1"
 
 
 rule sample_size:

@@ -1,4 +1,4 @@
-# Numerical-stability sweep (issue 6, docs/stability.md): short runs of the compression scene, one per
+# Numerical-stability sweep (docs/stability.md): short runs of the compression scene, one per
 # (case, dt factor) of config `stability`, dt = factor x min(Eq. 21, YADE P-wave estimate) of the case's
 # material and the packing's radius range; then results/tables/stability.csv (+ .md).
 #   snakemake --profile profiles/default stability
@@ -36,9 +36,10 @@ rule stability_table:
         records=stability.records(config),
         code=["analysis/stability_tables.py", "analysis/energy_balance.py"],
     output:
-        table=f"{RESULTS}/tables/stability.csv",
+        table=report(f"{RESULTS}/tables/stability.csv", caption="../report/tables/stability.rst", category="7 Audits", subcategory="tables"),
         table_md=f"{RESULTS}/tables/stability.md",
     params:
+        provenance=to_json(table_provenance(config)),
         python=PYTHON,
         tolerance=stability.section(config).get("imbalance_tolerance", 0.01),
     log:
@@ -49,7 +50,7 @@ rule stability_table:
         **resources_for("tables"),
     shell:
         "{params.python} -m analysis.stability_tables --records {input.records} --tolerance {params.tolerance}"
-        " --csv {output.table} --md {output.table_md} > {log} 2>&1"
+        " --csv {output.table} --md {output.table_md} --provenance {params.provenance:q} > {log} 2>&1"
 
 
 rule stability:

@@ -40,8 +40,17 @@ rule stretching_tables:
         scatter=get_seed_scatter,
         tiers=claims.tier_inputs(config, "stretching"),
     output:
-        stretching.outputs(config),
+        # plan.stretching.outputs(config); the params below read the tables folder from the first, the figures folder
+        # from the last
+        tables=[report(f"{RESULTS}/tables/stretching_{name}.csv", caption=f"../report/tables/stretching_{name}.rst",
+                       category="4 Uniaxial stretching", subcategory="tables")
+                for name in ("k_to_young", "strength", "crack_types", "claims")],
+        tables_md=[f"{RESULTS}/tables/stretching_{name}.md" for name in ("k_to_young", "strength", "crack_types", "claims")],
+        designs=f"{RESULTS}/tables/stretching_claims_designs.csv",
+        figures=[report(f"{RESULTS}/figures/stretching_{name}.png", caption=f"../report/figures/stretching_{name}.rst",
+                        category="4 Uniaxial stretching", subcategory="figures") for name in stretching.FIGURES],
     params:
+        provenance=to_json(table_provenance(config)),
         reference=lambda wildcards, input: os.path.dirname(input.study[0]),
         tables=lambda wildcards, output: os.path.dirname(output[0]),
         figures=lambda wildcards, output: os.path.dirname(output[-1]),
@@ -58,4 +67,4 @@ rule stretching_tables:
     shell:
         "{params.python} -m analysis.stretching_tables --records {input.records} --reference {params.reference}"
         " --tables {params.tables} --figures {params.figures} --analysis {params.analysis:q} {params.scatter}"
-        " {params.tiers} > {log} 2>&1"
+        " {params.tiers} --provenance {params.provenance:q} > {log} 2>&1"

@@ -1,4 +1,4 @@
-# The seed scatter behind every verdict (issue 21): cases of the default study rerun on GenGeo packings of other
+# The seed scatter behind every verdict: cases of the default study rerun on GenGeo packings of other
 # seeds, each by its scene's own run rule; cases, seeds and parameters in plan/uncertainty.py. The claims tables
 # read the scatter table (analysis/uncertainty.py).
 
@@ -89,9 +89,10 @@ rule seed_scatter:
         code=["analysis/uncertainty.py", "analysis/uniaxial.py", "analysis/brazilian.py", "analysis/stretching.py",
               "analysis/calving.py"],
     output:
-        table=f"{RESULTS}/tables/seed_scatter.csv",
+        table=report(f"{RESULTS}/tables/seed_scatter.csv", caption="../report/tables/seed_scatter.rst", category="6 Seed scatter and power", subcategory="tables"),
         table_md=f"{RESULTS}/tables/seed_scatter.md",
     params:
+        provenance=to_json(table_provenance(config)),
         runs=to_json(uncertainty.runs(config)),
         calving=to_json(calving.analysis_params(config) if enabled(config, "calving") else {}),
         python=PYTHON,
@@ -103,7 +104,7 @@ rule seed_scatter:
         **resources_for("tables"),
     shell:
         "{params.python} -m analysis.uncertainty --runs {params.runs:q} --calving {params.calving:q}"
-        " --table {output.table} > {log} 2>&1"
+        " --table {output.table} --provenance {params.provenance:q} > {log} 2>&1"
 
 
 rule uncertainty:

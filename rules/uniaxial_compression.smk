@@ -40,18 +40,18 @@ rule uniaxial_compression_tables:
         scatter=get_seed_scatter,
         tiers=claims.tier_inputs(config, "uniaxial"),
     output:
-        micro_macro=report(f"{RESULTS}/tables/uniaxial_micro_macro.csv", caption="../report/uniaxial_compression.rst", category="Uniaxial compression", subcategory="tables"),
+        micro_macro=report(f"{RESULTS}/tables/uniaxial_micro_macro.csv", caption="../report/tables/uniaxial_micro_macro.rst", category="2 Uniaxial compression", subcategory="tables"),
         micro_macro_md=f"{RESULTS}/tables/uniaxial_micro_macro.md",
-        energy=report(f"{RESULTS}/tables/uniaxial_energy_shares.csv", caption="../report/uniaxial_compression.rst", category="Uniaxial compression", subcategory="tables"),
+        energy=report(f"{RESULTS}/tables/uniaxial_energy_shares.csv", caption="../report/tables/uniaxial_energy_shares.rst", category="2 Uniaxial compression", subcategory="tables"),
         energy_md=f"{RESULTS}/tables/uniaxial_energy_shares.md",
-        claims=report(f"{RESULTS}/tables/uniaxial_claims.csv", caption="../report/uniaxial_compression.rst", category="Uniaxial compression", subcategory="tables"),
+        claims=report(f"{RESULTS}/tables/uniaxial_claims.csv", caption="../report/tables/uniaxial_claims.rst", category="2 Uniaxial compression", subcategory="tables"),
         claims_md=f"{RESULTS}/tables/uniaxial_claims.md",
         designs=f"{RESULTS}/tables/uniaxial_claims_designs.csv",
-        stress_strain_940=report(f"{RESULTS}/figures/uniaxial_stress_strain_940.png", caption="../report/uniaxial_compression.rst", category="Uniaxial compression", subcategory="figures"),
-        stress_strain_2260=report(f"{RESULTS}/figures/uniaxial_stress_strain_2260.png", caption="../report/uniaxial_compression.rst", category="Uniaxial compression", subcategory="figures"),
-        energy_figure=report(f"{RESULTS}/figures/uniaxial_energy_shares.png", caption="../report/uniaxial_compression.rst", category="Uniaxial compression", subcategory="figures"),
-        young_figure=report(f"{RESULTS}/figures/uniaxial_micro_vs_macro_young.png", caption="../report/uniaxial_compression.rst", category="Uniaxial compression", subcategory="figures"),
+        stress_strain=report(uniaxial_compression.stress_strain_figures(config), caption="../report/uniaxial_compression.rst", category="2 Uniaxial compression", subcategory="figures"),  # one per density of the sets
+        energy_figure=report(f"{RESULTS}/figures/uniaxial_energy_shares.png", caption="../report/figures/uniaxial_energy_shares.rst", category="2 Uniaxial compression", subcategory="figures"),
+        young_figure=report(f"{RESULTS}/figures/uniaxial_micro_vs_macro_young.png", caption="../report/figures/uniaxial_micro_vs_macro_young.rst", category="2 Uniaxial compression", subcategory="figures"),
     params:
+        provenance=to_json(table_provenance(config)),
         reference=lambda wildcards, input: os.path.dirname(input.study[0]),
         tables=lambda wildcards, output: os.path.dirname(output.micro_macro),
         figures=lambda wildcards, output: os.path.dirname(output.young_figure),
@@ -67,4 +67,4 @@ rule uniaxial_compression_tables:
     shell:
         "{params.python} -m analysis.uniaxial_tables --records {input.records} --reference {params.reference}"
         " --tables {params.tables} --figures {params.figures} {params.scatter}"
-        " {params.tiers} > {log} 2>&1"
+        " {params.tiers} --provenance {params.provenance:q} > {log} 2>&1"

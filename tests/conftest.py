@@ -1,6 +1,11 @@
 """Shared fixtures: the real YADE and a once-per-session run of the smoke workflow.
 
 Physics tests run the real YADE (Debian's `yade`) on tiny scenes; nothing of the engine is mocked.
+
+Markers (pytest.ini): a test that runs an engine (YADE, ESyS-Particle, the GenGeo packer) is marked `engine`, one that
+runs Snakemake `workflow`, one that needs the real Slurm `slurm`; `make test-fast` runs the tests with none of them.
+A test without the marker that starts such a program fails, saying which marker it lacks (the check below), so the
+fast selection cannot silently come to need YADE or Snakemake again.
 """
 import json
 import os
@@ -14,6 +19,64 @@ import yaml
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SNAKEMAKE = os.path.join(os.path.dirname(sys.executable), "snakemake")
 YADE = shutil.which("yade")
+
+# marker -> what on a command line says the marker is needed: a program's name, or a script or module among its words
+NEEDS = {
+    "engine": {"programs": ("yade", "esysparticle", "mpirun"), "words": ("gengeo_packing.py", "esys_scripts/launch.py")},
+    "workflow": {"programs": ("snakemake",), "words": ("snakemake",)},
+    "slurm": {"programs": ("sbatch", "squeue", "slurmctld", "slurmd", "munged"), "words": ("slurm_up.sh",)},
+}
+RUNNING = []  # the test item being set up, run or torn down (one at a time)
+
+
+def missing_marker(argv, markers):
+    """The marker a command line needs that `markers` lacks, or None."""
+    words = [str(a) for a in ([argv] if isinstance(argv, (str, bytes, os.PathLike)) else argv)]
+    words = words[0].split() if len(words) == 1 else words
+    program = os.path.basename(words[0]) if words else ""
+    for marker, need in NEEDS.items():
+        if marker in markers:
+            continue
+        if program.startswith(need["programs"]) or any(w.endswith(need["words"]) for w in words[1:]):
+            return marker
+    return None
+
+
+class MarkedPopen(subprocess.Popen):
+    """subprocess.Popen that refuses, in a test without the marker, a program the marker stands for."""
+
+    def __init__(self, args, *rest, **kw):
+        if RUNNING:
+            item = RUNNING[-1]
+            marker = missing_marker(args, {m.name for m in item.iter_markers()})
+            if marker:
+                pytest.fail(f"{item.nodeid} starts {args if isinstance(args, str) else ' '.join(map(str, args))[:200]} "
+                            f"but is not marked `{marker}` (pytest.ini): add it to the test or its module's pytestmark",
+                            pytrace=False)
+        super().__init__(args, *rest, **kw)
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_protocol(item, nextitem):
+    """The item's fixtures and body start programs through MarkedPopen (module and session fixtures too: they are set
+    up within the first test that asks for them)."""
+    RUNNING.append(item)
+    real, subprocess.Popen = subprocess.Popen, MarkedPopen
+    try:
+        yield
+    finally:
+        subprocess.Popen = real
+        RUNNING.pop()
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_runtest_setup(item):
+    """A test on the smoke study's results is marked both engine and workflow: it fails before the smoke run otherwise."""
+    if "smoke_results" in getattr(item, "fixturenames", ()):
+        lacking = [m for m in ("engine", "workflow") if item.get_closest_marker(m) is None]
+        if lacking:
+            pytest.fail(f"{item.nodeid} uses smoke_results (Snakemake running YADE) but is not marked "
+                        f"{' and '.join(lacking)} (pytest.ini)", pytrace=False)
 
 
 def default_config(**section_changes):

@@ -5,6 +5,8 @@ import pytest
 
 from conftest import run_yade_json
 
+pytestmark = [pytest.mark.engine]
+
 SCRIPT = "tests/yade/two_sphere_bond.py"
 
 

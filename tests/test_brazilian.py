@@ -19,6 +19,8 @@ from plan.checks import ConfigError, validate_config  # noqa: E402
 from analysis.records import read_record  # noqa: E402
 from analysis.claims.record import is_verdict  # noqa: E402
 
+pytestmark = []  # the tests that run an engine or Snakemake carry their markers
+
 TARGETS = ["tables/brazilian_scaling.csv", "tables/brazilian_scaling.md", "tables/brazilian_claims.csv"]
 FIGURES = ["load_displacement", "broken_bonds", "energies", "gamma", "scaling", "broken_disc"]
 
@@ -95,6 +97,8 @@ def smoke_records(results):
     return [read_record(str(p)) for p in runs]
 
 
+@pytest.mark.engine
+@pytest.mark.workflow
 def test_smoke_discs_split(brazilian_smoke):
     for rec in smoke_records(brazilian_smoke):
         s = rec.series
@@ -126,6 +130,8 @@ def test_smoke_discs_split(brazilian_smoke):
         assert rec.attrs["dt"] <= bound * (1 + 1e-12)
 
 
+@pytest.mark.engine
+@pytest.mark.workflow
 def test_smoke_gamma_near_zero_in_the_elastic_start(brazilian_smoke):
     for rec in smoke_records(brazilian_smoke):
         s = brazilian.energies(rec.series)
@@ -147,6 +153,8 @@ def test_smoke_gamma_near_zero_in_the_elastic_start(brazilian_smoke):
         assert s.Gamma.iloc[-1] > 0.1 * s.W_external.iloc[-1]
 
 
+@pytest.mark.engine
+@pytest.mark.workflow
 def test_smoke_tables_claims_and_figures(brazilian_smoke):
     table = pd.read_csv(brazilian_smoke / "tables" / "brazilian_scaling.csv")
     assert list(table.run_id) == ["brazilian_g200", "brazilian_g333"]

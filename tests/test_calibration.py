@@ -1,4 +1,4 @@
-"""Calibration (issue 13): micro parameters from macro targets, GrainLearning driving the workflow.
+"""Calibration: micro parameters from macro targets, GrainLearning driving the workflow.
 
 Bad calibration input is refused before any run, with the key named (config check and `snakemake calibrate`).
 At the smoke scale (config/smoke.yaml's cylinder, the real YADE through Snakemake, nothing mocked): calibrating
@@ -16,6 +16,8 @@ import yaml
 
 from plan.checks import ConfigError, validate_config
 from conftest import ROOT, snakemake
+
+pytestmark = []  # the tests that run an engine or Snakemake carry their markers
 
 TRUE_YOUNG = 1.0e11  # d2260_t07: micro E 100,000 MPa (config/uniaxial_parameter_sets.csv)
 SMOKE = {"truth": {"set": "d2260_t07"}, "targets": {"macro_young_Pa": {"relative_uncertainty": 0.02}},
@@ -86,6 +88,7 @@ def test_missing_value_and_fixed_are_refused(config):
     assert "calibration.bad.fixed" in message and "'density'" in message
 
 
+@pytest.mark.workflow
 def test_snakemake_refuses_before_any_run(tmp_path):
     bad = tmp_path / "bad.yaml"
     results = tmp_path / "results"
@@ -113,6 +116,8 @@ def run_jobs(stdout, rule):
     return records
 
 
+@pytest.mark.engine
+@pytest.mark.workflow
 def test_smoke_calibration_recovers_micro_young_and_resumes(tmp_path):
     config = tmp_path / "calibration.yaml"
     results = tmp_path / "results"

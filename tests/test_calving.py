@@ -19,10 +19,13 @@ from analysis.records import read_record  # noqa: E402
 from analysis.claims.record import is_verdict  # noqa: E402
 from yade_scripts.calving_scene import receiver_target, stop_reason  # noqa: E402
 
+pytestmark = []  # the tests that run an engine or Snakemake carry their markers
+
 TARGETS = ["tables/calving_receivers.csv", "tables/calving_receivers.md", "tables/calving_impact.csv",
            "tables/calving_claims.csv"]
 
 
+@pytest.mark.engine
 @pytest.mark.parametrize("rate_hz", [200.0, 1000.0])
 def test_receiver_on_free_falling_particle_reads_g(rate_hz):
     r = run_yade_json("yade_scripts/calving_free_fall.py", rate_hz, 9.4e-5, 1)
@@ -39,6 +42,7 @@ def test_receiver_on_free_falling_particle_reads_g(rate_hz):
     assert r["vy_final"] == pytest.approx(-r["g"] * t[-1], rel=1e-6)
 
 
+@pytest.mark.engine
 def test_neighbourhood_receiver_on_free_falling_group_reads_g():
     # 27 spheres of unequal mass pushing each other apart while they fall: the group's mass-weighted mean reads -g
     r = run_yade_json("yade_scripts/calving_free_fall.py", 200.0, 9.4e-5, 3)
@@ -145,6 +149,8 @@ def smoke_record(results):
     return read_record(str(runs[0]))
 
 
+@pytest.mark.engine
+@pytest.mark.workflow
 def test_smoke_water_settled(calving_smoke):
     settled = list((calving_smoke / "packings").glob("calving_water_settled_*.h5"))
     assert len(settled) == 1
@@ -156,6 +162,8 @@ def test_smoke_water_settled(calving_smoke):
     assert rec.attrs["surface_y_max"] - rec.attrs["surface_y_min"] < 4 * rec.attrs["rmax"]
 
 
+@pytest.mark.engine
+@pytest.mark.workflow
 def test_smoke_block_breaks_off_and_receivers_record(calving_smoke):
     rec = smoke_record(calving_smoke)
     a, s = rec.attrs, rec.series
@@ -201,6 +209,8 @@ def test_smoke_block_breaks_off_and_receivers_record(calving_smoke):
     assert a["dt"] <= bound * (1 + 1e-12)
 
 
+@pytest.mark.engine
+@pytest.mark.workflow
 def test_smoke_tables_have_their_rows(calving_smoke):
     rec = smoke_record(calving_smoke)
     table = pd.read_csv(calving_smoke / "tables" / "calving_receivers.csv")
@@ -222,7 +232,7 @@ def test_smoke_tables_have_their_rows(calving_smoke):
     claims = pd.read_csv(calving_smoke / "tables" / "calving_claims.csv")
     assert len(claims) >= 10
     # the smoke's 1 m fall is none of the study's heights (3, 5, 10 m): the contact-time claim has nothing to
-    # compare with (issue 14); every other claim keeps the four verdicts
+    # compare with; every other claim keeps the four verdicts
     contact = claims.claim.str.startswith("Contact time")
     assert claims.verdict[contact].tolist() == ["not applicable (no fall height of the study's: 3, 5, 10 m)"]
     assert all(map(is_verdict, claims.verdict[~contact]))

@@ -1,4 +1,4 @@
-"""The cohesion search of the calving design goals (issue 22 item 2; docs/calving_cohesion.md): the table's logic on
+"""The cohesion search of the calving design goals (docs/calving_cohesion.md): the table's logic on
 synthetic record attributes, the config checks, and that config.yaml uses the committed table's choice."""
 import copy
 import math
@@ -12,6 +12,8 @@ from analysis.claims import calving as calving_claims
 from conftest import ROOT, default_config
 from plan import calving_cohesion as plan_cc
 from plan.checks import ConfigError, require, validate_config
+
+pytestmark = []  # needs neither an engine nor Snakemake
 
 TABLE = os.path.join(ROOT, "results", "tables", "calving_cohesion.csv")
 

@@ -6,6 +6,8 @@ import pytest
 
 from analysis import claim_stats as cs
 
+pytestmark = []  # needs neither an engine nor Snakemake
+
 # The Brazilian abscissae: 1/Rmin for the study's Rmax/Rmin 2-7.41 at Rmax 0.5 mm (the default discs).
 G = np.array([2.0, 2.5, 10 / 3, 5.0, 7.41])
 X = G / 5e-4

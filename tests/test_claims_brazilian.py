@@ -13,6 +13,8 @@ from analysis import brazilian
 from analysis.claims import brazilian as claims_brazilian, record
 from analysis.uncertainty import COLUMNS, SeedScatter
 
+pytestmark = []  # needs neither an engine nor Snakemake
+
 FIGURES = {k: f"{k}.png" for k in ("load", "bonds", "energies", "gamma", "scaling", "disc")}
 G = (2.0, 2.5, 0.2 / 0.06, 5.0, 0.2 / 0.027)   # the study's Rmax/Rmin (default set, g741 included)
 RMAX, D = 5e-4, 0.010

@@ -13,6 +13,8 @@ from analysis import calving, calving_tables as ct
 from analysis.claims import calving as cc, power, record
 from analysis.uncertainty import SeedScatter
 
+pytestmark = []  # needs neither an engine nor Snakemake
+
 TABLE14 = pd.read_csv(Path(__file__).resolve().parents[1] / "reference" / "table14_calving_water_receivers.csv")
 G = 9.81
 TF = calving.time_factor(G)

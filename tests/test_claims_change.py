@@ -3,6 +3,8 @@ import pandas as pd
 
 from analysis.claims_change import compare, direction
 
+pytestmark = []  # needs neither an engine nor Snakemake
+
 
 def test_direction():
     assert direction("reproduced", "reproduced") == ""

@@ -12,6 +12,8 @@ from analysis.claim_stats import SEED_SD_FACTOR, Slope, bounded_verdict, linear_
 from analysis.claims import power
 from analysis.claims.record import Claim, Decision, is_undecided
 
+pytestmark = []  # needs neither an engine nor Snakemake
+
 
 def bounded(value, sd, threshold=0.25):
     """A claim 'value >= threshold' judged on one run with the band SEED_SD_FACTOR x its seed sd."""

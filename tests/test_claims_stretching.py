@@ -13,6 +13,8 @@ from analysis.claims import record
 from analysis.claims import stretching as sc_claims
 from analysis.uncertainty import COLUMNS, SeedScatter
 
+pytestmark = []  # needs neither an engine nor Snakemake
+
 REFERENCE = Path(__file__).resolve().parents[1] / "reference"
 K = {"A": 500, "B": 1000, "C": 5000, "D": 10000, "E": 20000, "F": 100000, "G": 200000}
 SPEEDS = (5, 10, 50)

@@ -11,6 +11,8 @@ from analysis.claim_stats import bounded_verdict
 from analysis.claims import record, summary
 from conftest import ROOT, snakemake
 
+pytestmark = []  # the tests that run an engine or Snakemake carry their markers
+
 TABLES = os.path.join(ROOT, "results", "tables")
 SCENE_TABLES = [os.path.join(TABLES, f"{p}_claims.csv") for p in ("uniaxial", "brazilian", "stretching", "calving")]
 
@@ -73,6 +75,7 @@ def test_the_committed_summary_counts_equal_the_scene_tables():
     assert summary.counts(scenes).to_markdown(index=False) in head
 
 
+@pytest.mark.workflow
 def test_a_tier_in_the_config_reaches_every_scene_table_rule(tmp_path):
     folder = tmp_path / "decide_tables"
     folder.mkdir()

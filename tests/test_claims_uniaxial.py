@@ -15,6 +15,8 @@ from analysis.claims import record
 from analysis.claims import uniaxial as uc
 from analysis.uncertainty import SeedScatter
 
+pytestmark = []  # needs neither an engine nor Snakemake
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 REFERENCE = os.path.join(ROOT, "reference")
 SETS = pd.read_csv(os.path.join(ROOT, "config", "uniaxial_parameter_sets.csv"))

@@ -5,8 +5,12 @@ Unit tests on plan.config, and one dry run of the smoke study with threads set f
 """
 import copy
 
+import pytest
+
 from conftest import ROOT, snakemake
 from plan import config as plan_config
+
+pytestmark = []  # the tests that run an engine or Snakemake carry their markers
 
 BASE = {"yade": {"executable": "yade", "threads": 1},
         "resources": {"default": {"runtime": 30, "mem_mb": 1000}, "brazilian_run": {"runtime": 8, "retries": 3}}}
@@ -37,6 +41,7 @@ def test_resources_leave_out_rule_directives_and_signal_before_the_time_limit():
     assert plan_config.resources(config, "brazilian_run")["slurm_extra"] == "--signal=TERM@600 --exclusive"
 
 
+@pytest.mark.workflow
 def test_threads_of_a_rule_reach_its_job_and_yade(tmp_path):
     extra = tmp_path / "threads.yaml"
     extra.write_text("resources:\n  brazilian_run: {threads: 2, runtime: 8}\n")

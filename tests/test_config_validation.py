@@ -9,6 +9,8 @@ from snakemake.utils import update_config
 from plan.checks import ConfigError, validate_config
 from conftest import ROOT, snakemake
 
+pytestmark = []  # the tests that run an engine or Snakemake carry their markers
+
 
 
 @pytest.fixture
@@ -89,6 +91,7 @@ def test_dt_fraction_range(config):
     assert "uniaxial_compression.dt_fraction" in message and "(0, 1]" in message
 
 
+@pytest.mark.workflow
 def test_snakemake_refuses_bad_config_before_any_job(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text("results_dir: %s\nuniaxial_compression:\n  dt_fraction: -0.5\n" % (tmp_path / "res"))

@@ -8,6 +8,8 @@ from analysis.error_vs_runtime import add_errors
 from analysis.records import read_record
 from conftest import ROOT, default_config, snakemake
 
+pytestmark = []  # the tests that run an engine or Snakemake carry their markers
+
 LADDER = {"s": {"reference": "r0.5_dt0.25_v0.5", "base": "r1_dt0.5_v1", "tolerance": 0.05}}
 
 
@@ -61,6 +63,8 @@ def test_ladder_axis_without_the_default_value_is_refused():
         validate_config(config)
 
 
+@pytest.mark.engine
+@pytest.mark.workflow
 def test_smoke_ladder_runs_every_rung_and_tabulates_error_and_cost(tmp_path):
     """The smoke config's compression ladder (5 rungs of a ~200-particle cylinder), run by Snakemake.
 

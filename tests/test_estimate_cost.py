@@ -12,13 +12,15 @@ import sys
 
 import pytest
 
-from analysis.cost import estimate
+from analysis.cost import pricing
 from analysis.cost.check import measured
 from analysis.cost.model import GenGeoModel, packing_count, packing_of
 from analysis.cost.scenes import CostModel, scene_of
 from plan import config as plan_config, packings
 from conftest import snakemake
 from tests.test_tables_without_yade import _path_without_yade
+
+pytestmark = []  # the tests that run an engine or Snakemake carry their markers
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -56,6 +58,7 @@ def _estimate_lines(args, env=None):
     return proc.stdout
 
 
+@pytest.mark.workflow
 @pytest.mark.parametrize("config, targets", [
     (["config/paper.yaml"], []),                                       # the four scenes, stability, tables
     (["config/smoke.yaml"], ["all", "ladder", "radius_ratio", "engine_comparison"]),  # scenes reused, ESyS twins
@@ -82,10 +85,11 @@ def _cost_model(tmp_path, extra_yaml="", name="case.yaml"):
 
 
 def _jobs(model, configfiles, rule):
-    jobs = estimate.planned_jobs(configfiles, forceall=True)
+    jobs = pricing.planned_jobs(configfiles, forceall=True)
     return [(j, model.job(j)) for j in jobs if j["rule"] == rule]
 
 
+@pytest.mark.workflow
 def test_steps_follow_the_scenes_physics(tmp_path):
     """Brazilian: finer radii, smaller dt, more steps; stretching: dt capped by the strain per step; calving: a
     fall from higher up takes more steps at the same dt."""
@@ -105,15 +109,16 @@ def test_steps_follow_the_scenes_physics(tmp_path):
 
 def test_suggested_resources_checkpoint_long_runs_only():
     long_ckpt = [({}, {"cpu_s": 200 * 3600.0, "mem_mb": 4000.0, "checkpointed": True})]
-    r = estimate.suggested_resources(long_ckpt, checkpoint_minutes=30)
-    assert r["runtime"] == estimate.MAX_JOB_MINUTES and r["mem_mb"] == 5000
-    assert r["retries"] == math.ceil(1.5 * 200 * 60 / (estimate.MAX_JOB_MINUTES - 30))
+    r = pricing.suggested_resources(long_ckpt, checkpoint_minutes=30)
+    assert r["runtime"] == pricing.MAX_JOB_MINUTES and r["mem_mb"] == 5000
+    assert r["retries"] == math.ceil(1.5 * 200 * 60 / (pricing.MAX_JOB_MINUTES - 30))
     long_plain = [({}, {"cpu_s": 200 * 3600.0, "mem_mb": 4000.0, "checkpointed": False})]
-    assert "retries" not in estimate.suggested_resources(long_plain, checkpoint_minutes=30)
+    assert "retries" not in pricing.suggested_resources(long_plain, checkpoint_minutes=30)
     short = [({}, {"cpu_s": 60.0, "mem_mb": 100.0, "checkpointed": True})]
-    assert estimate.suggested_resources(short, 30) == {"runtime": 10, "mem_mb": 500, "threads": 1}
+    assert pricing.suggested_resources(short, 30) == {"runtime": 10, "mem_mb": 500, "threads": 1}
 
 
+@pytest.mark.workflow
 def test_a_runtime_below_the_longest_job_is_warned_for_every_scene(tmp_path):
     cfg = tmp_path / "short.yaml"
     rules = ["stretching_run", "brazilian_run", "calving_run", "uniaxial_compression_run", "calving_settle"]
@@ -125,6 +130,8 @@ def test_a_runtime_below_the_longest_job_is_warned_for_every_scene(tmp_path):
     assert "cannot resume after a timeout" in out  # stretching and calving have no checkpoints
 
 
+@pytest.mark.engine
+@pytest.mark.workflow
 def test_smoke_prediction_against_the_smoke_run(tmp_path):
     """The estimate of the smoke study (before any run: packings counted, not read) against its real jobs'
     CPU seconds (a smoke run of its own, 2 jobs at a time). Stated factor: each simulating job within 3 x,
@@ -134,7 +141,7 @@ def test_smoke_prediction_against_the_smoke_run(tmp_path):
     factor is timed again alone (as the check does), at most twice, and its shortest time counts. The cost model's
     throughput (analysis/cost/data/throughput.csv) was measured on YADE's own model, so the smoke run here is
     engine_model yade; ESyS's model costs more per step and takes fewer steps to failure
-    (analysis/cost/bench_moment_rule.py; README, "The study's model in YADE")."""
+    (analysis/cost/bench_moment_rule.py; docs/history.md, "The study's model in YADE")."""
     results = tmp_path / "results"
     cfg = tmp_path / "case.yaml"
     cfg.write_text(f"results_dir: {results}\nengine_model: yade\n")
@@ -142,7 +149,7 @@ def test_smoke_prediction_against_the_smoke_run(tmp_path):
     snakemake("--profile", "profiles/default", "--cores", "2", "--configfile", *configfiles)
     model = CostModel(configfiles, use_files=False)
     pairs = []
-    for job in estimate.planned_jobs(configfiles, forceall=True):
+    for job in pricing.planned_jobs(configfiles, forceall=True):
         if scene_of(job) in (None, "packing_gengeo", "packing_grown"):
             continue  # packings take a second or two here: noise
         predicted, real = model.job(job)["cpu_s"], measured(job)["cpu_s"]
@@ -161,6 +168,8 @@ def test_smoke_prediction_against_the_smoke_run(tmp_path):
     assert 1 / 1.6 < total_predicted / total_real < 1.6, report
 
 
+@pytest.mark.engine
+@pytest.mark.workflow
 def test_a_rules_retries_come_from_the_config(tmp_path):
     """resources.<rule>.retries is the rule's own `retries:` (a failed run is resubmitted that many times), not a
     Slurm resource; without it the profile's retries apply."""

@@ -12,6 +12,7 @@ import sys
 
 import h5py
 import numpy as np
+import pytest
 
 from conftest import ROOT
 from test_esys_engine import esys
@@ -19,6 +20,8 @@ from test_esys_engine import esys
 sys.path.insert(0, ROOT)
 from plan import calving, engine_comparison  # noqa: E402
 from plan.config import load  # noqa: E402
+
+pytestmark = []  # the tests that run an engine or Snakemake carry their markers
 
 GENGEO = "/usr/bin/python3"
 
@@ -59,6 +62,7 @@ def tiny_scene(tmp_path):
     return p, ice, settled
 
 
+@pytest.mark.engine
 def test_esys_calving_smoke_run_exits_cleanly(tmp_path):
     p, ice, water = tiny_scene(tmp_path)
     params = tmp_path / "run.json"

@@ -1,4 +1,4 @@
-"""ESyS-Particle 2.3.5 beside YADE (issue 12): its BrittleBeam bond, its error handling, the engine comparison.
+"""ESyS-Particle 2.3.5 beside YADE: its BrittleBeam bond, its error handling, the engine comparison.
 
 The real esysparticle (Debian's esys-particle) runs every ESyS scene here, under a timeout: a hung MPI job
 fails the test instead of blocking the suite.
@@ -18,6 +18,8 @@ from conftest import ROOT, snakemake
 sys.path.insert(0, os.path.join(ROOT, "yade_scripts"))
 from dem.beam_law import beam_properties  # noqa: E402  (plain Python: Eq. 19)
 from dem.breakage import esys_thresholds  # noqa: E402  (plain Python: ESyS's thresholds)
+
+pytestmark = []  # the tests that run an engine or Snakemake carry their markers
 
 ESYS = shutil.which("esysparticle")
 LAUNCH = os.path.join(ROOT, "esys_scripts", "launch.py")
@@ -43,6 +45,7 @@ def esys(script, *args, workers=1, timeout=120, cwd=None):
     return subprocess.CompletedProcess(cmd, proc.returncode, out)
 
 
+@pytest.mark.engine
 def test_brittle_beam_bond_in_pure_tension(tmp_path):
     """Eq. 19's kn = E A/L within 1 %, and the break at Fn0 = C A/tan(phi) (tan 0.5: twice C A)."""
     E, C, tan, r1, r2 = 1.0e5, 100.0, 0.5, 1.0, 0.5
@@ -66,6 +69,7 @@ def test_brittle_beam_bond_in_pure_tension(tmp_path):
     assert force[intact].max() <= fn0 + 1.5 * beam["kn"] * dx
 
 
+@pytest.mark.engine
 def test_error_in_esys_scene_exits_nonzero_within_seconds():
     """A Python error in the master after the workers stepped ends the job with a non-zero code (no hang)."""
     start = time.time()
@@ -75,6 +79,7 @@ def test_error_in_esys_scene_exits_nonzero_within_seconds():
     assert time.time() - start < 20, f"took {time.time() - start:.1f} s"
 
 
+@pytest.mark.engine
 def test_esys_compression_scene_refuses_missing_packing(tmp_path):
     """The compression scene's error before LsmMpi() also exits non-zero at once."""
     start = time.time()
@@ -84,6 +89,7 @@ def test_esys_compression_scene_refuses_missing_packing(tmp_path):
     assert time.time() - start < 20
 
 
+@pytest.mark.engine
 def test_launcher_ends_a_hung_esys_run_whole():
     """A master that never ends is killed at the launcher's time-out with exit 124, its ranks with it."""
     start = time.time()
@@ -94,6 +100,7 @@ def test_launcher_ends_a_hung_esys_run_whole():
     assert left.strip() == "", f"ESyS ranks left running: {left}"
 
 
+@pytest.mark.engine
 def test_killed_launcher_takes_its_esys_run_with_it():
     """A launcher killed by SIGKILL (no chance to clean up) still ends its MPI run: mpirun gets SIGTERM on its
     parent's death and ends the ranks."""
@@ -155,6 +162,8 @@ def _table(results):
     return pd.read_csv(results / "tables" / "engine_comparison.csv")
 
 
+@pytest.mark.engine
+@pytest.mark.workflow
 def test_smoke_engine_comparison(smoke_engine):
     """The compression case: an ESyS record that analysis/uniaxial.py reads unchanged, beside the YADE run of the
     same case, in one table with the study's numbers."""
@@ -188,6 +197,8 @@ def test_smoke_engine_comparison(smoke_engine):
     print(f"smoke engine comparison: {elapsed:.0f} s")
 
 
+@pytest.mark.engine
+@pytest.mark.workflow
 def test_smoke_esys_brazilian(smoke_engine):
     """The ESyS disc's record reads through analysis/brazilian.py unchanged; before the first break the two
     plates carry the same load on average (quasi-static), and the disc splits: the load falls below the stop
@@ -225,6 +236,8 @@ def test_smoke_esys_brazilian(smoke_engine):
     assert seed_record.params["seed"] == 2 and seed_record.attrs["particles"] != record.attrs["particles"]
 
 
+@pytest.mark.engine
+@pytest.mark.workflow
 def test_smoke_esys_stretching(smoke_engine):
     """The ESyS plate's records read through analysis/stretching.py unchanged; the stress rises with strain
     (positive, linear slope) and the bonds break at the strength: no bond breaks before 90 % of the peak stress

@@ -16,9 +16,12 @@ from test_esys_engine import esys
 sys.path.insert(0, os.path.join(ROOT, "yade_scripts"))
 from dem.breakage import esys_thresholds  # noqa: E402  (plain Python: ESyS's thresholds)
 
+pytestmark = []  # the tests that run an engine or Snakemake carry their markers
+
 BOND = "tests/yade/two_sphere_bond.py"
 
 
+@pytest.mark.engine
 def test_bending_moment_is_half_kb_theta_in_yade():
     """engine_model esys: the bending moment is ESyS's 0.5 kb theta (kb = E I/L with Rb = d0/2, L = d0); YADE's own
     beam (criterion yade) applies kr theta with kr = E I/L: twice as much."""
@@ -28,12 +31,14 @@ def test_bending_moment_is_half_kb_theta_in_yade():
     assert yade_model["measured_stiffness"] / esys_model["beam"]["kb"] == pytest.approx(1.0, rel=1e-3)
 
 
+@pytest.mark.engine
 @pytest.mark.parametrize("mode", ["axial", "shear", "twisting"])
 def test_esys_model_stiffnesses_are_esys_beam(mode):
     r = run_yade_json(BOND, mode, "esys_model")
     assert r["measured_stiffness"] == pytest.approx(r["predicted_stiffness"], rel=0.01)
 
 
+@pytest.mark.engine
 @pytest.mark.parametrize("rule", ["esys_model", "esys_model_every"])
 @pytest.mark.parametrize("mode", ["bending", "twisting", "bending_tension", "shear_tension", "shear_compression"])
 def test_bond_breaks_where_esys_rule_says(mode, rule):
@@ -48,6 +53,7 @@ def test_bond_breaks_where_esys_rule_says(mode, rule):
     assert r["esys_normal"] + r["esys_shear"] == pytest.approx(1.0, abs=0.01)
 
 
+@pytest.mark.engine
 @pytest.mark.parametrize("case", ["platen", "plate"])
 def test_wall_contact_is_pi_r_normal_k_in_yade(case):
     """Compression platens (normalK = E, through the materials) and Brazilian plates (normalK = 10 E, preset
@@ -58,6 +64,7 @@ def test_wall_contact_is_pi_r_normal_k_in_yade(case):
     assert np.allclose(r["ratios"], 1.0, rtol=1e-5)
 
 
+@pytest.mark.engine
 def test_wall_contact_is_pi_r_normal_k_in_esys(tmp_path):
     """The same in ESyS-Particle: a sphere moved into an NRotElasticWallPrms wall by dx a step."""
     r, normal_k, dx = 0.5, 1000.0, 1e-3
@@ -79,6 +86,8 @@ def _rerun(record_path, out, **changes):
     return read_record(str(out))
 
 
+@pytest.mark.engine
+@pytest.mark.workflow
 @pytest.mark.parametrize("scene,run", [("brazilian", "brazilian_g333"), ("uniaxial_compression", "d2260_t07")])
 def test_scheduled_rule_breaks_as_the_every_step_check(smoke_results, tmp_path, scene, run):
     """The smoke study's runs (the scheduled rule, the default) against the same scene with every bond refreshed every
@@ -100,6 +109,8 @@ def test_scheduled_rule_breaks_as_the_every_step_check(smoke_results, tmp_path, 
     assert lax.attrs["esys_rule_first_break_found"] != every.attrs["esys_rule_first_break_found"]
 
 
+@pytest.mark.engine
+@pytest.mark.workflow
 def test_records_and_tables_say_which_model_made_them(smoke_results):
     import pandas as pd
     sys.path.insert(0, ROOT)
@@ -114,6 +125,8 @@ def test_records_and_tables_say_which_model_made_them(smoke_results):
         assert set(table.engine_model.dropna()) == {"esys"}, name
 
 
+@pytest.mark.engine
+@pytest.mark.workflow
 def test_spring_clamps_carry_the_stretching_load(smoke_results):
     """engine_model esys glues the stretching clamps by ESyS's springs: the record says so, and the stress read from
     the anchors' forces rises from zero and peaks before the plate splits."""

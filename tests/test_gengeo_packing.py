@@ -15,6 +15,8 @@ from plan.checks import ConfigError, validate_config
 from analysis.packings_table import packings_table
 from conftest import ROOT, default_config
 
+pytestmark = []  # the tests that run an engine or Snakemake carry their markers
+
 SCRIPT = os.path.join(ROOT, "packing", "gengeo_packing.py")
 GENGEO_PYTHON = default_config()["gengeo"]["python"]
 # A 3 x 3 x 1 mm box of 0.15-0.3 mm spheres and a disc of radius 1.5 mm, 1 mm thick: about 100 particles each.
@@ -39,6 +41,7 @@ def packings(tmp_path_factory):
     return {name: pack(tmp, name, geometry) for name, geometry in (("box", BOX), ("cylinder", CYLINDER))}
 
 
+@pytest.mark.engine
 @pytest.mark.parametrize("name", ["box", "cylinder"])
 def test_contract_and_bonds_within_tolerance(packings, name):
     path, centres, radii, bonds, attrs = packings[name]
@@ -60,6 +63,7 @@ def test_contract_and_bonds_within_tolerance(packings, name):
     assert os.path.exists(str(path)[:-3] + ".geo")  # GenGeo's own file beside the .h5
 
 
+@pytest.mark.engine
 def test_inside_the_container(packings):
     _, centres, radii, _, _ = packings["cylinder"]
     slack = 1e-9  # GenGeo's tolerance, 1e-6 mm
@@ -67,6 +71,7 @@ def test_inside_the_container(packings):
     assert np.all(centres[:, 2] - radii >= -slack) and np.all(centres[:, 2] + radii <= 0.001 + slack)
 
 
+@pytest.mark.engine
 def test_same_seed_same_packing_other_seed_another(tmp_path, packings):
     _, centres, radii, bonds, _ = packings["box"]
     _, again, again_radii, again_bonds, _ = pack(tmp_path, "again", BOX, seed=1)
@@ -75,6 +80,7 @@ def test_same_seed_same_packing_other_seed_another(tmp_path, packings):
     assert len(other) != len(centres) or not np.allclose(other, centres)
 
 
+@pytest.mark.engine
 def test_packing_does_not_depend_on_heap_garbage(tmp_path):
     """GenGeo 1.4 reads its seeding-method flag from uninitialised heap memory; the packer must pin it.
 
@@ -89,6 +95,7 @@ def test_packing_does_not_depend_on_heap_garbage(tmp_path):
     assert plain[4]["old_seeding"] == garbage[4]["old_seeding"] == False  # noqa: E712 (numpy bool)
 
 
+@pytest.mark.engine
 def test_slab_is_one_layer_in_the_mid_plane(tmp_path):
     _, centres, radii, bonds, attrs = pack(tmp_path, "slab", ["--shape", "slab", "--dims", "0.004", "0.002", "0.001",
                                                              "--radius-range", "1.5e-4", "3e-4"])
@@ -97,6 +104,7 @@ def test_slab_is_one_layer_in_the_mid_plane(tmp_path):
     assert np.all(np.abs(gap) <= BOND_TOLERANCE * LENGTH_UNIT)
 
 
+@pytest.mark.engine
 def test_packings_table_from_two_packings(packings, tmp_path):
     paths = [str(packings[name][0]) for name in ("box", "cylinder")]
     frame = packings_table(paths, [["stretching_plate", "stretching"], ["uniaxial_cylinder", "uniaxial_compression"]])
@@ -107,7 +115,8 @@ def test_packings_table_from_two_packings(packings, tmp_path):
     assert np.all(frame["r_min_m"] <= frame["r_q50_m"]) and np.all(frame["r_q50_m"] <= frame["r_max_m"])
     subprocess.run([os.path.join(ROOT, ".venv", "bin", "python"), "-m", "analysis.packings_table", "--packings",
                     *paths, "--names", json.dumps([["a", "stretching"], ["b", ""]]), "--csv", str(tmp_path / "p.csv"),
-                    "--md", str(tmp_path / "p.md")], cwd=ROOT, check=True, capture_output=True, timeout=60)
+                    "--md", str(tmp_path / "p.md"), "--provenance", '{"engine_model": "none", "tier": "smoke"}'],
+                   cwd=ROOT, check=True, capture_output=True, timeout=60)
     assert "gengeo" in (tmp_path / "p.md").read_text()
 
 
@@ -167,6 +176,7 @@ def test_cylinder_radius_bounds_rmin():
     assert "packings.uniaxial_cylinder.radius_range" in message and "2 x radius = 0.004 m" in message
 
 
+@pytest.mark.workflow
 def test_ladder_rescales_gengeo_packings():
     """rules/common.smk ladder_packing_spec: radii scaled, packer and GenGeo settings kept, in the packing's name."""
     from conftest import snakemake

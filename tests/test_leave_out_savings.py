@@ -11,6 +11,8 @@ from analysis.cost import leave_out_savings as los
 from analysis.records import read_record
 from conftest import ROOT, default_config, run_yade
 
+pytestmark = []  # the tests that run an engine or Snakemake carry their markers
+
 
 def test_ramped_time():
     # ramp over T to speed v: travel v t^2/(2T) inside the ramp, v (t - T/2) after it
@@ -44,6 +46,8 @@ def _capped_compression_records(smoke_results, tmp_path):
     return [str(out)]
 
 
+@pytest.mark.engine
+@pytest.mark.workflow
 def test_steps_to_the_strain_cap_match_the_runs_that_reached_it(smoke_results, tmp_path):
     records = _capped_compression_records(smoke_results, tmp_path)
     study = los.study_settings(os.path.join(ROOT, "reference"))
@@ -68,6 +72,8 @@ def test_committed_tables_give_steps_for_every_scene(tmp_path):
                                                    abs=max(0.01, 0.05 * r.steps / r.steps_to_end))
 
 
+@pytest.mark.engine
+@pytest.mark.workflow
 def test_gravity_switch_acts_on_the_compression_scene(tmp_path, smoke_results):
     """The `gravity` param (default 0: left out) pulls the sample down; without it nothing moves before loading."""
     packing = smoke_cylinder(smoke_results)

@@ -1,4 +1,4 @@
-"""A researcher's own parameter sets and materials run and tabulate through Snakemake (issue 14).
+"""A researcher's own parameter sets and materials run and tabulate through Snakemake.
 
 Each test writes a parameter-set CSV and an override config of its own, merged over config/smoke.yaml as a
 user would, and runs the real YADE through Snakemake in a results dir of its own (tmp_path). The tables must
@@ -11,18 +11,20 @@ import yaml
 
 from conftest import snakemake
 
+pytestmark = [pytest.mark.engine, pytest.mark.workflow]
+
 HEADER = "set_id,density_kg_m3,micro_young,micro_poisson,micro_cohesion,tan_angle\n"
 UNIAXIAL_TABLES = ("uniaxial_micro_macro.csv", "uniaxial_micro_macro.md", "uniaxial_energy_shares.csv",
                    "uniaxial_energy_shares.md", "uniaxial_claims.csv")
 NO_BREAK = "not applicable (no set broke: no breaking range)"
 
 
-def own_config(tmp_path, sets=None, extra=""):
-    """An override config (`extra` YAML, plus the own sets CSV with sets: all) and the results dir of this test."""
+def own_config(tmp_path, sets=None, extra="", scatter=False):
+    """An override config (`extra` YAML, plus the own sets CSV with sets: all) and the results dir of this test.
+    Without `scatter`, no seed scatter (for time: tests/test_uncertainty.py runs it on the smoke study)."""
     config = yaml.safe_load(extra) or {}
-    # the seed scatter of config.yaml names the study's runs (a study of one's own names its own: README "Your own
-    # material"); none here, for time: tests/test_uncertainty.py runs it on the smoke study
-    config.setdefault("uncertainty", {"seeds": []})
+    if not scatter:
+        config.setdefault("uncertainty", {"seeds": []})
     if sets is not None:
         csv = tmp_path / "own_sets.csv"
         csv.write_text(HEADER + "".join(f"{row}\n" for row in sets))
@@ -42,9 +44,14 @@ def uniaxial(config, results):
     run(config, results, *(f"{results}/tables/{name}" for name in UNIAXIAL_TABLES))
     for name in UNIAXIAL_TABLES:
         assert (results / "tables" / name).stat().st_size > 0, name
-    for name in ("stress_strain_940", "stress_strain_2260", "energy_shares", "micro_vs_macro_young"):
-        assert (results / "figures" / f"uniaxial_{name}.png").stat().st_size > 0, name
     tables = results / "tables"
+    # one stress-strain figure per density of the own sets (none of the study's 940 and 2260 unless a set has it)
+    densities = pd.read_csv(tables / "uniaxial_micro_macro.csv").density_kg_m3
+    expected = {f"uniaxial_stress_strain_{d:g}.png" for d in densities} | {
+        "uniaxial_energy_shares.png", "uniaxial_micro_vs_macro_young.png"}
+    assert {p.name for p in (results / "figures").glob("uniaxial_*.png")} == expected
+    for name in expected:
+        assert (results / "figures" / name).stat().st_size > 0, name
     return (pd.read_csv(tables / "uniaxial_micro_macro.csv"), pd.read_csv(tables / "uniaxial_energy_shares.csv"),
             pd.read_csv(tables / "uniaxial_claims.csv").set_index("claim"))
 
@@ -91,6 +98,38 @@ def test_own_sets_none_break(tmp_path):
     proportional = claim(claims, "macro Young's modulus is proportional").verdict
     assert proportional == "reproduced" or proportional.startswith("undecided ("), proportional
     assert not claims.verdict.str.contains("nan").any()
+
+
+def test_own_sets_without_an_uncertainty_block_scatter_a_default_case(tmp_path):
+    """README "Your own material": parameter_sets and sets: all, no `uncertainty:` block. The base config's cases (the
+    smoke study's d2260_t07) are no run of these sets: the seed scatter takes the middle own set and says so; a
+    block of one's own still wins, and a name that is no run at all is still refused."""
+    sets = ["own_e20,2500,20000.0,0.2,4000.0,1.0", "own_e40,2500,40000.0,0.2,8000.0,1.0",
+            "own_e80,2500,80000.0,0.2,16000.0,1.0"]
+    config, results = own_config(tmp_path, sets=sets, extra="scenes: [uniaxial_compression]\n", scatter=True)
+    proc = run(config, results, "-n")
+    assert ("note: seed scatter of uniaxial_compression: config key 'uncertainty.uniaxial_compression' names "
+            "d2260_t07: the study's runs (config.yaml), which this config does not run; it takes own_e40 instead, the "
+            "middle one of its 3 runs") in proc.stdout, proc.stdout[-3000:]
+    assert f"{results}/runs/uncertainty/uniaxial_compression/own_e40_s8.h5" in proc.stdout  # smoke's seed 8
+    assert "rule seed_scatter:" in proc.stdout and "d2260_t07.h5" not in proc.stdout and "d2260_t07_s" not in proc.stdout
+
+    own_block = tmp_path / "own_block"
+    own_block.mkdir()
+    config, results = own_config(own_block, sets=sets, scatter=True, extra="scenes: [uniaxial_compression]\n"
+                                 "uncertainty: {uniaxial_compression: [own_e80]}\n")
+    proc = run(config, results, "-n")
+    assert "note: seed scatter" not in proc.stdout
+    assert f"{results}/runs/uncertainty/uniaxial_compression/own_e80_s8.h5" in proc.stdout
+    assert "own_e40_s8" not in proc.stdout
+
+    typo = tmp_path / "typo"
+    typo.mkdir()
+    config, results = own_config(typo, sets=sets, scatter=True, extra="scenes: [uniaxial_compression]\n"
+                                 "uncertainty: {uniaxial_compression: [own_e4O]}\n")
+    proc = run(config, results, "-n", check=False)
+    assert proc.returncode != 0
+    assert "'uncertainty.uniaxial_compression': 'own_e4O' is not a run of the uniaxial_compression scene" in proc.stdout
 
 
 def test_own_sets_some_break(tmp_path):

@@ -1,8 +1,11 @@
 """Bonds come from the packer's own bond list, pair by pair, not from a detection range (real YADE)."""
 import h5py
 import numpy as np
+import pytest
 
 from conftest import run_yade_json
+
+pytestmark = [pytest.mark.engine]
 
 SCRIPT = "tests/yade/packer_bonds.py"
 

@@ -8,9 +8,11 @@ import re
 
 import pytest
 
-from analysis.cost import estimate
+from analysis.cost import estimate, pricing
 from analysis.cost.model import ThreadSpeedup
 from analysis.cost.scenes import CostModel
+
+pytestmark = []  # the tests that run an engine or Snakemake carry their markers
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DOC = os.path.join(ROOT, "docs", "cluster.md")
@@ -20,9 +22,10 @@ BEGIN, END = "<!-- python -m analysis.cost.estimate --config config/paper.yaml -
 @pytest.fixture(scope="module")
 def paper():
     """The estimate of every job of config/paper.yaml, packings counted as before any run (the docs' table)."""
-    return estimate.summarize(["config/paper.yaml"], forceall=True, use_files=False)
+    return pricing.summarize(["config/paper.yaml"], forceall=True, use_files=False)
 
 
+@pytest.mark.workflow
 def test_paper_resources_leave_no_warning(paper):
     """Every rule of the paper plan asks for at least SAFETY x its longest job's wall time (at its threads; with the
     retries a checkpointing scene needs) and its largest job's memory, and every rule has a cost model."""
@@ -30,6 +33,7 @@ def test_paper_resources_leave_no_warning(paper):
     assert not paper["unmodelled"], paper["unmodelled"]
 
 
+@pytest.mark.workflow
 def test_paper_threads_are_the_suggested_ones_and_priced(paper):
     """The threads paper.yaml asks for are the estimate's suggestion, and a job at t threads costs t x its wall."""
     for row in paper["rows"]:
@@ -41,6 +45,7 @@ def test_paper_threads_are_the_suggested_ones_and_priced(paper):
             assert est["core_s"] == pytest.approx(est["threads"] * est["wall_s"])
 
 
+@pytest.mark.workflow
 def test_cluster_doc_table_is_the_estimates(paper):
     """docs/cluster.md's paper-scale table and totals are what `estimate --markdown` prints for config/paper.yaml."""
     with open(DOC) as f:
@@ -77,14 +82,14 @@ def test_threads_cost_their_cores_and_pay_only_on_long_jobs(tmp_path):
     unmeasured = model.add_wall_time(dict(est, scene="calving"), 2)  # no speed-up measured: no gain, two cores
     assert unmeasured["wall_s"] == est["cpu_s"] and unmeasured["core_s"] == 2 * est["cpu_s"]
     # a run longer than one Slurm job gets the threads that pay (efficiency 0.8 >= MIN_EFFICIENCY) ...
-    r = estimate.suggested_resources([({}, est)], 30, model)
-    assert r["threads"] == 2 and r["runtime"] == estimate.MAX_JOB_MINUTES
-    assert r["retries"] == -(-estimate.SAFETY * two["wall_s"] / 60 // (estimate.MAX_JOB_MINUTES - 30))
+    r = pricing.suggested_resources([({}, est)], 30, model)
+    assert r["threads"] == 2 and r["runtime"] == pricing.MAX_JOB_MINUTES
+    assert r["retries"] == -(-pricing.SAFETY * two["wall_s"] / 60 // (pricing.MAX_JOB_MINUTES - 30))
     # ... a short one, or one whose speed-up does not pay, stays on one thread
-    assert estimate.suggested_resources([({}, dict(est, cpu_s=3600.0, setup_s=60.0))], 30, model)["threads"] == 1
+    assert pricing.suggested_resources([({}, dict(est, cpu_s=3600.0, setup_s=60.0))], 30, model)["threads"] == 1
     slow = _speedup_model(tmp_path, 1.2)
-    assert estimate.suggested_resources([({}, est)], 30, slow)["threads"] == 1
+    assert pricing.suggested_resources([({}, est)], 30, slow)["threads"] == 1
     # a run that cannot resume gets the whole runtime it needs, at the threads that pay
     plain = dict(est, checkpointed=False)
-    r = estimate.suggested_resources([({}, plain)], 30, model)
-    assert r["threads"] == 2 and r["runtime"] == -(-estimate.SAFETY * two["wall_s"] / 60 // 1) and "retries" not in r
+    r = pricing.suggested_resources([({}, plain)], 30, model)
+    assert r["threads"] == 2 and r["runtime"] == -(-pricing.SAFETY * two["wall_s"] / 60 // 1) and "retries" not in r

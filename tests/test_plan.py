@@ -18,6 +18,8 @@ from plan.checks import ConfigError, require, validate_config
 from plan.config import ROOT, load
 from plan.scenes import SCENES, study_outputs
 
+pytestmark = []  # needs neither an engine nor Snakemake
+
 INTERFACE = ("runs", "run_params", "ladder_params", "packings", "materials", "record", "records", "outputs")
 
 
@@ -127,6 +129,34 @@ def test_calibration_steps_get_only_their_keys():
     assert truth == uniaxial_compression.set_material(config, config["calibration"][name]["truth"]["set"])
     params = calibration.uniaxial_params(config, name, "truth", "truth")
     assert params["set_id"] == f"{name}_truth_truth" and params["young_Pa"] == truth["young_Pa"]
+
+
+def test_calibration_iterations_end_at_the_first_stop_or_the_limit(tmp_path):
+    config = load("config/calibration_identify.yaml")
+    name = next(iter(config["calibration"]))
+    limit = calibration.calibrations(config)[name]["max_iterations"]
+    assert limit >= 3
+
+    def states(stop_at):
+        for k in range(limit):
+            (tmp_path / f"{stop_at}_{k}.json").write_text(f'{{"stop": {str(k == stop_at).lower()}}}')
+        return lambda k: str(tmp_path / f"{stop_at}_{k}.json")
+    assert calibration.iterations_until_stop(config, name, states(1)) == [0, 1]
+    assert calibration.iterations_until_stop(config, name, states(limit + 5)) == list(range(limit))
+
+
+def test_ladder_table_is_read_only_when_on_disk(tmp_path):
+    config = load("config/smoke.yaml", overrides={"results_dir": str(tmp_path)})
+    path = ladder.outputs(config)[0]
+    assert ladder.table_on_disk(config) == "" and ladder.table_digest(config) == ""
+    os.makedirs(os.path.dirname(path))
+    with open(path, "w") as f:
+        f.write("scene,rung\nuniaxial_compression,base\n")
+    assert ladder.table_on_disk(config) == path
+    before = ladder.table_digest(config)
+    with open(path, "a") as f:
+        f.write("uniaxial_compression,fine\n")
+    assert len(before) == 12 and ladder.table_digest(config) != before  # a rerun ladder reruns the tables
 
 
 def _refused(config, key, check=validate_config):

@@ -24,6 +24,8 @@ import pytest
 
 from conftest import ROOT, YADE
 
+pytestmark = [pytest.mark.engine, pytest.mark.workflow]
+
 SCRIPT = "yade_scripts/uniaxial_compression.py"
 EVERY_MINUTES = 0.005  # a checkpoint every 0.3 s of wall time
 TOLERANCE = 1e-6

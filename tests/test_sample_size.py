@@ -1,4 +1,4 @@
-"""The sample-size study (issue 21 item 4) without YADE or ESyS: the extrapolation of macro E / micro E in
+"""The sample-size study without YADE or ESyS: the extrapolation of macro E / micro E in
 1/(radius / Rmax) and its verdict (analysis/sample_size.py), and the plan of runs and packings (plan/sample_size.py).
 """
 import copy
@@ -10,6 +10,8 @@ from analysis.sample_size import extrapolate, verdict
 from plan import packings, sample_size, uniaxial_compression
 from plan.checks import ConfigError, require
 from plan.config import load
+
+pytestmark = []  # needs neither an engine nor Snakemake
 
 SIZES = np.array([3.3333333, 5.0, 6.6666667, 8.0])
 X0 = 16.6666667

@@ -20,6 +20,8 @@ from plan.config import load
 from plan.packings import packing_file
 from plan.scenes import SCENES
 
+pytestmark = [pytest.mark.workflow]
+
 ALL = list(SCENES)
 # Jobs of the default target that belong to no scene: each reads or lists the enabled scenes' files only.
 SHARED_RULES = {"all", "packing_gengeo", "packings_table", "seed_scatter", "claims_summary", "claims_power",

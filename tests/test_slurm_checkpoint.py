@@ -23,7 +23,7 @@ from conftest import ROOT, YADE, snakemake
 from test_resume import assert_same_record, _series
 from test_slurm_profile import _job_state, slurm_cluster  # noqa: F401  (the module's cluster fixture)
 
-pytestmark = pytest.mark.study_size
+pytestmark = [pytest.mark.engine, pytest.mark.workflow, pytest.mark.slurm, pytest.mark.study_size]
 CONFIGS = ["config/config.yaml", "config/paper.yaml", "config/checks/slurm_checkpoint.yaml"]
 
 

@@ -18,6 +18,8 @@ import pytest
 
 from conftest import ROOT, snakemake
 
+pytestmark = [pytest.mark.engine, pytest.mark.workflow, pytest.mark.slurm]
+
 UP = os.path.join(ROOT, "cluster", "slurm_up.sh")
 DOWN = os.path.join(ROOT, "cluster", "slurm_down.sh")
 STATE_DIR = "/run/slurm-single-node"

@@ -1,4 +1,4 @@
-"""Numerical stability (issue 6): dt above the bound is refused before YADE starts; the override runs and
+"""Numerical stability: dt above the bound is refused before YADE starts; the override runs and
 the watchdog stops the blow-up within 1 % of the planned steps; an undamped, unbreakable elastic sample
 loaded and unloaded conserves energy within 1 %. Real YADE on a ~100-particle cylinder, seconds each."""
 import copy
@@ -13,6 +13,8 @@ from plan.config import engine_model_params
 from analysis.energy_balance import TERMS, balance, record_balance
 from analysis.records import read_record
 from conftest import ROOT, default_config, run_yade, run_yade_json, snakemake
+
+pytestmark = []  # the tests that run an engine or Snakemake carry their markers
 
 SCENE = os.path.join(ROOT, "yade_scripts", "uniaxial_compression.py")
 PLANNED = 3000
@@ -47,6 +49,7 @@ def run_params(dt_fraction, allow, **extra):
     return json.dumps(p)
 
 
+@pytest.mark.workflow
 def test_config_refuses_dt_above_bound_with_dt_bound_and_key(config, tmp_path):
     scene = copy.deepcopy(config)
     # the stability sweep without its override
@@ -82,6 +85,7 @@ def test_config_refuses_dt_above_bound_with_dt_bound_and_key(config, tmp_path):
     assert not results.exists()
 
 
+@pytest.mark.engine
 def test_scene_refuses_then_override_is_stopped_within_one_percent(packing, tmp_path):
     # YADE itself refuses (the second line of defence) before the first step, and writes no record
     out = tmp_path / "refused.h5"
@@ -113,6 +117,7 @@ def test_scene_refuses_then_override_is_stopped_within_one_percent(packing, tmp_
     assert record_balance(control)["energy_imbalance_max"] == pytest.approx(control.attrs["energy_imbalance_max"])
 
 
+@pytest.mark.engine
 def test_elastic_load_unload_conserves_energy(packing, tmp_path):
     out = tmp_path / "elastic.h5"
     result = run_yade_json(os.path.join(ROOT, "tests", "yade", "elastic_load_unload.py"), "--packing", packing,

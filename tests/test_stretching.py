@@ -21,6 +21,8 @@ from plan.checks import ConfigError, validate_config  # noqa: E402
 from analysis.records import read_record  # noqa: E402
 from analysis.claims.record import is_verdict  # noqa: E402
 
+pytestmark = []  # the tests that run an engine or Snakemake carry their markers
+
 SCRIPT = os.path.join(ROOT, "tests", "yade", "two_sphere_nrot.py")
 
 
@@ -36,6 +38,7 @@ def pull():
     return run_yade_json(SCRIPT, "pull")
 
 
+@pytest.mark.engine
 def test_nrot_spring_constant_follows_esys_scaling(pull):
     r1, r2 = pull["r1"], pull["r2"]
     # ESyS-Particle NRotBondPrms, scaling=True: k = normalK (R1+R2)/4 (effA = ((R1+R2)/2)^2, effL = R1+R2)
@@ -49,6 +52,7 @@ def test_nrot_spring_constant_follows_esys_scaling(pull):
     assert pull["max_moment"] == 0.0
 
 
+@pytest.mark.engine
 def test_nrot_bond_breaks_at_break_distance_times_r1_plus_r2(pull):
     expected = pull["break_distance"] * (pull["r1"] + pull["r2"])
     # the bond was bonded across a gap (d0 > R1+R2) yet breaks at the ESyS separation, measured from R1+R2
@@ -59,6 +63,7 @@ def test_nrot_bond_breaks_at_break_distance_times_r1_plus_r2(pull):
     assert pull["broken_separation"] - pull["last_intact_separation"] <= pull["step_length"] * 1.001
 
 
+@pytest.mark.engine
 def test_network_bound_keeps_the_springs_to_kinematic_particles(pull):
     # dem.time_step.network_time_step drops the pair whose other member is fixed: no bound at all (inf)
     assert pull["bound_dem"] is None
@@ -69,6 +74,7 @@ def test_network_bound_keeps_the_springs_to_kinematic_particles(pull):
     assert pull["bound_nrot"] == pytest.approx(2.0 * math.sqrt(m / k_contact), rel=1e-9)
 
 
+@pytest.mark.engine
 def test_viscous_drag_decays_velocity_as_exp_minus_viscosity_t():
     out = run_yade_json(SCRIPT, "drag")
     assert out["engines"] == 1
@@ -207,6 +213,8 @@ def smoke_records(results):
     return {p.stem: read_record(str(p)) for p in sorted(folder.glob("*.h5"))}
 
 
+@pytest.mark.engine
+@pytest.mark.workflow
 def test_smoke_plates_split_and_get_a_crack_type(stretching_smoke):
     records = smoke_records(stretching_smoke)
     assert sorted(records) == ["A_v1", "A_v50", "G_v1", "G_v50"]
@@ -239,6 +247,8 @@ def test_smoke_plates_split_and_get_a_crack_type(stretching_smoke):
     assert records["G_v1"].series.stress.max() > 100 * records["A_v1"].series.stress.max()
 
 
+@pytest.mark.engine
+@pytest.mark.workflow
 def test_smoke_tables_claims_and_figures(stretching_smoke):
     t = stretching_smoke / "tables"
     young = pd.read_csv(t / "stretching_k_to_young.csv")

@@ -7,6 +7,9 @@ import pytest
 import yaml
 
 from analysis import study_settings_audit as audit
+from plan.audit import readings as readings_of
+
+pytestmark = []  # needs neither an engine nor Snakemake
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 REFERENCE = os.path.join(ROOT, "reference")
@@ -15,7 +18,7 @@ REFERENCE = os.path.join(ROOT, "reference")
 @pytest.fixture(scope="module")
 def tables(tmp_path_factory):
     out = tmp_path_factory.mktemp("audit")
-    audit.main(["--reference", REFERENCE, "--tables", str(out)])
+    audit.main(["--reference", REFERENCE, "--tables", str(out), "--provenance", '{"engine_model": "none", "tier": "laptop"}'])
     return pd.read_csv(out / "study_settings_audit.csv"), (out / "study_settings_audit.md").read_text()
 
 
@@ -58,7 +61,7 @@ def test_ratios_are_computed_from_the_parameters(tables):
 def test_unit_readings_come_from_the_config(tmp_path):
     with open(os.path.join(ROOT, "config", "config.yaml")) as f:
         config = yaml.safe_load(f)
-    readings = audit.readings_from_config(config)
+    readings = readings_of(config)
     frame, _ = audit.audit(REFERENCE, readings)
     readings["compression_young_to_Pa"] *= 100.0
     scaled, _ = audit.audit(REFERENCE, readings)

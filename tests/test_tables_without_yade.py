@@ -9,8 +9,12 @@ in content as the ones the full run made.
 import os
 import shutil
 
+import pytest
+
 from conftest import snakemake
 from test_slurm_profile import _files, _table
+
+pytestmark = [pytest.mark.engine, pytest.mark.workflow]
 
 
 def _path_without_yade(tmp_path):
@@ -42,7 +46,7 @@ def test_tables_and_report_without_yade(smoke_results, tmp_path, monkeypatch):
     no_yade.write_text("yade:\n  executable: /nonexistent/yade\n")
     monkeypatch.setenv("PATH", _path_without_yade(tmp_path))
     assert shutil.which("yade") is None
-    args = ("--configfile", "config/smoke.yaml", str(no_yade), "--config", f"results_dir={smoke_results}")
+    args = ("--configfile", "config/smoke.yaml", str(no_yade), "--config", f"results_dir={smoke_results}", "tables_only=True")
     proc = snakemake("tables", "--profile", "profiles/default", "--cores", "2", *args)
     ran = [line.split()[-1].rstrip(":") for line in proc.stdout.splitlines()
            if line.startswith(("rule ", "localrule "))]

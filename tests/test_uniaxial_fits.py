@@ -6,6 +6,8 @@ import pytest
 
 from analysis import uniaxial
 
+pytestmark = []  # needs neither an engine nor Snakemake
+
 
 def synthetic_curve(E=50e9, nu=0.2, peak_strain=0.004, n=200, noise=0.0, seed=0):
     """Linear to 80 % of the peak, softening to the peak, then a brittle drop."""

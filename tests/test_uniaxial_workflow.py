@@ -1,7 +1,10 @@
 """The smoke study through Snakemake: a tiny compression sample breaks and gets its table rows."""
 import pandas as pd
+import pytest
 
 from analysis.records import read_record
+
+pytestmark = [pytest.mark.engine, pytest.mark.workflow]
 
 
 def test_compression_rows_and_breakage(smoke_results):

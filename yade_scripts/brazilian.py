@@ -32,7 +32,7 @@ from dem.engines import add_python_engine, cohesive_engines  # noqa: E402
 from dem.esys_model import (contact_young, fix_wall_contacts, preset_wall_contacts, wall_k_per_radius,  # noqa: E402
                             wall_young)
 from dem.loading import VelocityRamp  # noqa: E402
-from dem.log import log  # noqa: E402
+from dem.log import Progress, log  # noqa: E402
 from dem.materials import cohesive_material, wall_material  # noqa: E402
 from dem.packing_input import load_packing, packer_bond_pairs  # noqa: E402
 from dem.provenance import provenance  # noqa: E402
@@ -175,7 +175,9 @@ checkpoint = Checkpoint(args.out, args.checkpoint_minutes, p, inputs=[args.packi
                             objects={"record": record, "book": book, "work": work, "strength": strength,
                                      "ramp": ramp, "track": track, **({"esys_rule": rule} if rule else {})})
 checkpoint.restore()
-reason, steps = run_until(record_every, sample, stops, p["max_steps"], checkpoint=checkpoint)
+progress = Progress(shown=["displacement", "load", ("bonds_intact", lambda s: bonds_initial - s["bonds_broken"])],
+                    ends=[lambda s: (s["displacement"], cap, f"displacement cap {p['displacement_cap']} D")])
+reason, steps = run_until(record_every, sample, stops, p["max_steps"], checkpoint=checkpoint, progress=progress)
 status = "unstable" if reason.startswith("unstable") else "ok"
 final = np.array([np.array(O.bodies[k].state.pos) - centre for k in range(n_particles)])
 record.write(args.out, provenance(p, timestep, {

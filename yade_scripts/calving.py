@@ -39,7 +39,7 @@ from dem.bonding import bonded_network, is_bond  # noqa: E402
 from dem.esys_model import contact_young, wall_k_per_radius, wall_young  # noqa: E402
 from dem.cli import parse_args  # noqa: E402
 from dem.engines import cohesive_engines  # noqa: E402
-from dem.log import log  # noqa: E402
+from dem.log import Progress, log  # noqa: E402
 from dem.materials import cohesive_material, wall_material  # noqa: E402
 from dem.packing_input import load_packing, packer_bond_pairs  # noqa: E402
 from dem.provenance import provenance  # noqa: E402
@@ -330,7 +330,18 @@ def stop_check(s):
 log(f"calving h={p['height_m']} m overhang={p['overhang_m']} m: {len(ice_ids)} ice + {len(water_ids)} water "
         f"particles, {bonds_initial} bonds, " + describe_time_step(timestep)
         + f", receivers every {sample_steps} steps ({interval:.3e} s); release at {t_release:.3f} s")
-reason, steps = run_until(sample_steps, sample, [stop_check], p["max_steps"], progress_every=100)
+
+
+def planned_end(s):
+    """The simulated time the run heads for: once the block hit the water, the tail after impact; before, the cap."""
+    if not math.isnan(events["t_impact"]) and events["t_impact"] + p["after_impact_s"] < p["max_time_s"]:
+        return s["time"], events["t_impact"] + p["after_impact_s"], f"end {p['after_impact_s']} s after impact"
+    return s["time"], p["max_time_s"], f"time cap {p['max_time_s']} s"
+
+
+progress = Progress(shown=["detached", "block_y", "vmax", ("bonds_intact", lambda s: int(s["bonds_intact"]))],
+                    ends=[planned_end])
+reason, steps = run_until(sample_steps, sample, [stop_check], p["max_steps"], progress_every=100, progress=progress)
 snapshots["snapshot_end"] = snapshot()
 status = "unstable" if reason.startswith("unstable") else "ok"
 

@@ -21,7 +21,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
 from dem.cli import parse_args  # noqa: E402
-from dem.log import log  # noqa: E402
+from dem.log import Progress, log  # noqa: E402
 from dem.esys_model import contact_young, wall_young  # noqa: E402
 from dem.materials import wall_material  # noqa: E402
 from dem.packing_input import load_packing  # noqa: E402
@@ -101,7 +101,10 @@ def main():
     ]
     every = max(1, int(round(p["check_interval_s"] / O.dt)))
     log(f"calving water settling: {len(ids)} particles ({'planar' if planar else '3-D'}), " + describe_time_step(timestep))
-    reason, steps = run_until(every, sample, stops, 10 ** 9)
+    # the at-rest criterion usually ends it before the time cap: the time left is an upper bound
+    progress = Progress(shown=["Ek_over_mgH", "surface_y"],
+                        ends=[lambda s: (s["time"], p["max_time_s"], f"time cap {p['max_time_s']} s")])
+    reason, steps = run_until(every, sample, stops, 10 ** 9, progress=progress)
     settled = np.array([O.bodies[i].state.pos for i in ids])
     surface, lowest, highest = free_surface(settled, radii, g["left_wall_x"], g["ledge_edge_x"])
     status = "ok" if reason.startswith("at rest") else ("unstable" if reason.startswith("unstable") else "not settled")

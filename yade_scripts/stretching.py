@@ -30,7 +30,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0])))
 from dem.cli import parse_args  # noqa: E402
 from dem.engines import add_python_engine, cohesive_engines, viscous_drag_engines  # noqa: E402
 from dem.esys_model import ESYS, clamp_springs  # noqa: E402
-from dem.log import log  # noqa: E402
+from dem.log import Progress, log  # noqa: E402
 from dem.nrot import nrot_bond_packing, nrot_material, nrot_network_time_step  # noqa: E402
 from dem.packing_input import load_packing, packer_bond_pairs  # noqa: E402
 from dem.provenance import provenance  # noqa: E402
@@ -203,7 +203,9 @@ log(f"stretching ({p['engine_model']} model, {'spring' if spring_clamps else 'ki
         + f", v={speed:.3e} m/s each clamp, record every {record_every} steps, "
         f"rotations={rotations}")
 run_start, cpu_start = time.time(), time.process_time()
-reason, steps = run_until(record_every, sample, stops, p["max_steps"], progress_every=50)
+progress = Progress(shown=["strain", "stress", "bonds_intact"],
+                    ends=[lambda s: (s["strain"], p["strain_cap"], f"strain cap {p['strain_cap']}")])
+reason, steps = run_until(record_every, sample, stops, p["max_steps"], progress_every=50, progress=progress)
 run_seconds, cpu_seconds = time.time() - run_start, time.process_time() - cpu_start
 status = "unstable" if reason.startswith("unstable") else "ok"
 record.write(args.out, provenance(p, timestep, {

@@ -30,7 +30,7 @@ from dem.esys_model import contact_young, wall_k_per_radius, wall_young  # noqa:
 from dem.energies import ENERGY_TERMS, WallWork, energy_balance, gravity_energy, kinetic_energies, wall_contact_energy  # noqa: E402
 from dem.engines import add_python_engine, cohesive_engines  # noqa: E402
 from dem.loading import VelocityRamp  # noqa: E402
-from dem.log import log  # noqa: E402
+from dem.log import Progress, log  # noqa: E402
 from dem.materials import cohesive_material, wall_material  # noqa: E402
 from dem.packing_input import load_packing, packer_bond_pairs  # noqa: E402
 from dem.provenance import provenance  # noqa: E402
@@ -159,7 +159,10 @@ checkpoint = Checkpoint(args.out, args.checkpoint_minutes, p, inputs=[args.packi
 first_step = O.iter  # after bonding (one step): the run's step 0 for the watchdog's steps to detection
 checkpoint.restore()
 loop_start, steps_start = time.time(), O.iter
-reason, steps = run_until(record_every, sample, stops, p["max_steps"], checkpoint=checkpoint, watch=watchdog)
+progress = Progress(shown=["strain_axial", "stress_axial", "bonds_intact"],
+                    ends=[lambda s: (s["strain_axial"], p["strain_cap"], f"strain cap {p['strain_cap']}")])
+reason, steps = run_until(record_every, sample, stops, p["max_steps"], checkpoint=checkpoint, watch=watchdog,
+                          progress=progress)
 loop_seconds, loop_steps = time.time() - loop_start, O.iter - steps_start  # this attempt's stepping loop
 status = "unstable" if reason.startswith("unstable") else "ok"
 peak_index = max(range(len(record.rows)), key=lambda k: record.rows[k][record.columns.index("stress_axial")])

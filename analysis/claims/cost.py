@@ -7,7 +7,7 @@ time steps and stops.
 """
 import re
 
-from analysis.cost.estimate import planned_jobs
+from analysis.cost.pricing import planned_jobs
 from analysis.cost.scenes import CostModel
 
 # the run rules and how their wildcards name the seed-scatter case

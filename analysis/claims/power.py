@@ -18,7 +18,8 @@ ON_THRESHOLD the table says so).
 
     python -m analysis.claims.power --designs results/tables/*_claims_designs.csv \
         --scatter results/tables/seed_scatter.csv --config config/config.yaml \
-        --study-config config/config.yaml config/paper.yaml --table results/tables/claims_power.csv
+        --study-config config/config.yaml config/paper.yaml --table results/tables/claims_power.csv \
+        --provenance '{"engine_model": "esys", "tier": "laptop"}'
 
 The scene table scripts write each scene's designs (`write_designs`, the numbers alone: the rule is code); the
 command prices them with the cost model (analysis/claims/cost.py) and writes claims_power.csv|md.
@@ -33,7 +34,7 @@ from scipy import stats
 
 from analysis.claim_stats import LEVEL, SEED_SD_FACTOR
 from analysis.claims.record import is_undecided
-from analysis.tables import write_table
+from analysis.tables import add_provenance_argument, check_tables, write_table
 
 TARGET_POWER = 0.9
 DRAWS = 2000
@@ -171,9 +172,9 @@ def design_rows(claims, draws=DRAWS):
     return pd.DataFrame(rows, columns=DESIGN_COLUMNS)
 
 
-def write_designs(claims, path, draws=DRAWS):
+def write_designs(claims, path, draws=DRAWS, provenance=None):
     """A scene's designs table (read by the claims_power rule)."""
-    write_table(design_rows(claims, draws), path, float_format="%.6g")
+    write_table(design_rows(claims, draws), path, float_format="%.6g", provenance=provenance)
 
 
 # ------------------------------------------------------------------------------------------------
@@ -246,12 +247,15 @@ def main(argv=None):
     parser.add_argument("--study-config", nargs="+", default=["config/config.yaml", "config/paper.yaml"],
                         help="the study scale's config files")
     parser.add_argument("--table", required=True)
+    add_provenance_argument(parser)
     a = parser.parse_args(argv)
+    check_tables(a.designs + ([a.scatter] if a.scatter and os.path.exists(a.scatter) else []), a.provenance)
     designs = pd.concat([pd.read_csv(p, keep_default_na=False, na_values=[""]) for p in a.designs], ignore_index=True)
     designs["decidable"] = designs.decidable.astype(str) == "True"
     scatter = pd.read_csv(a.scatter, dtype={"case": str}) if a.scatter and os.path.exists(a.scatter) else None
     table = price(designs, scatter, run_costs(a.config), run_costs(a.study_config))
-    write_table(table, a.table, os.path.splitext(a.table)[0] + ".md", markdown=power_markdown(table))
+    write_table(table, a.table, os.path.splitext(a.table)[0] + ".md", markdown=power_markdown(table),
+                provenance=a.provenance)
     print(table[["scene", "id", "design", "power", "core_h_default", "core_h_study"]].to_string(index=False))
 
 

@@ -204,14 +204,15 @@ def designs_path(csv_path):
     return os.path.splitext(csv_path)[0] + "_designs.csv"
 
 
-def write(claims, csv_path, title, tiers=None):
+def write(claims, csv_path, title, tiers=None, provenance=None):
     """Write a scene's claims as CSV and its Markdown twin (same name, .md), with the further tiers' verdicts, and
-    the designs that would decide its undecided claims (designs_path)."""
+    the designs that would decide its undecided claims (designs_path); both carry `provenance` (analysis/tables.py)."""
     from analysis.claims import power  # power judges claims again: it imports this module
 
     table = add_tiers(frame(claims), tiers or {})
-    write_table(table, csv_path, os.path.splitext(csv_path)[0] + ".md", markdown=markdown(table, title))
-    power.write_designs(claims, designs_path(csv_path))
+    write_table(table, csv_path, os.path.splitext(csv_path)[0] + ".md", markdown=markdown(table, title),
+                provenance=provenance)
+    power.write_designs(claims, designs_path(csv_path), provenance=provenance)
     return table
 
 

@@ -1,7 +1,7 @@
 """Every scene's verdicts in one table: where the reproduction stands.
 
     python -m analysis.claims.summary --claims results/tables/{uniaxial,brazilian,stretching,calving}_claims.csv \
-        --table results/tables/claims_summary.csv
+        --table results/tables/claims_summary.csv --provenance '{"engine_model": "esys", "tier": "laptop"}'
 
 One row per claim of every scene (scene, id, the claim, the study's value, ours with its band, the verdict, and one
 verdict column per further tier the scenes' tables carry); the Markdown twin is headed by the verdict counts per
@@ -14,7 +14,7 @@ import numpy as np
 import pandas as pd
 
 from analysis.claims.record import VERDICT_KINDS, read, verdict_kind
-from analysis.tables import write_table
+from analysis.tables import add_provenance_argument, check_tables, write_table
 
 SUMMARY_COLUMNS = ["scene", "id", "claim", "study", "ours", "verdict"]
 
@@ -73,9 +73,11 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.strip().split("\n")[0])
     parser.add_argument("--claims", nargs="+", required=True, help="the scenes' claims tables, in the study's order")
     parser.add_argument("--table", required=True)
+    add_provenance_argument(parser)
     a = parser.parse_args(argv)
+    check_tables(a.claims, a.provenance)
     table = summary([read(p) for p in a.claims])
-    write_table(table, a.table, os.path.splitext(a.table)[0] + ".md", markdown=markdown(table))
+    write_table(table, a.table, os.path.splitext(a.table)[0] + ".md", markdown=markdown(table), provenance=a.provenance)
     print(counts(table).to_string(index=False))
 
 

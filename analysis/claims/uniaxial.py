@@ -331,7 +331,7 @@ def ratio(r):
         note=_note("on the default cylinder (Rmax/Rmin 3); the ratio grows with Rmax/Rmin: at the study's 10 it is "
                    "2.5 in YADE and in ESyS-Particle on the same packing, and 5.0-5.1, the study's, with the stress "
                    "read as the ESyS tutorial's sum of both platens' forces over one area (tables "
-                   "uniaxial_radius_ratio, engine_comparison; README)", _per_case(r.scatter, "macro_over_micro_young")),
+                   "yade_model/uniaxial_radius_ratio, engine_comparison; docs/uniaxial_compression.md)", _per_case(r.scatter, "macro_over_micro_young")),
         decision=decision)
 
 

@@ -5,7 +5,10 @@
     bench_stretching   what leaving out rotations saves in the stretching scene
     bench_moment_rule  ESyS's breaking rule in YADE (engine_model esys): its cost and error to failure (`make bench`)
     bench_threads      YADE's OpenMP speed-up at 2 threads on study-size packings (thread_speedup.csv, the estimate's)
-    estimate           core-hours, longest job, memory and threads of a config's planned jobs (`make estimate`): the CLI
+    estimate           core-hours, longest job, memory and threads of a config's planned jobs (`make estimate`): the
+                       command line and its printouts (docs/cluster.md's table)
+    pricing            the planned jobs (Snakemake's dry run) priced per rule and resources key, suggested resources,
+                       the whole plan's wall time: what estimate, check, measure and analysis/claims/cost.py share
     scenes             the cost model of one planned job, one per scene (steps to the scene's stop x cost per step)
     model              what the model is made of: measured throughput, time-step bounds, GenGeo counts, finished runs
     measure            `estimate --measure`: the throughput behind the model (throughput.csv, light_rules.csv)

@@ -1,4 +1,4 @@
-"""Benchmark: what leaving out rotations saves in the stretching scene (issue 4).
+"""Benchmark: what leaving out rotations saves in the stretching scene.
 
     .venv/bin/python analysis/cost/bench_stretching.py [--config config/config.yaml] [--model D] [--velocity 0.01]
                                                   [--repeat 1] [--packing P.h5] [--json out.json]

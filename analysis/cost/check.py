@@ -15,10 +15,11 @@ import numpy as np
 import yaml
 
 from analysis.cost.model import ROOT, SNAKEMAKE, TABLES, benchmark_tsv
+from analysis.cost.pricing import planned_jobs
 from analysis.cost.scenes import CostModel
 
 CASES = os.path.join(ROOT, "analysis", "cost", "estimate_check.yaml")
-TARGET = 0.30  # |predicted / measured - 1| on every simulating row (issue 23)
+TARGET = 0.30  # |predicted / measured - 1| on every simulating row
 SHORT_S = 5.0  # jobs shorter than this are mostly YADE's or GenGeo's start-up: listed, not counted
 # where the model's stop data (stop_strain.csv, the committed tables of model.FinishedRuns) come from the default
 # study's own runs: on the default case (and engine_default, whose ESyS runs are engine_comparison.csv's) only the
@@ -84,7 +85,6 @@ def measured(job):
 
 
 def check(names=(), run=True):
-    from analysis.cost.estimate import planned_jobs
     rows, seen = [], set()
     for name, case in cases(names).items():
         configfiles, targets = case_config(name, case)
@@ -124,9 +124,8 @@ def check(names=(), run=True):
 
 def study_costs(model=None, estimates=None):
     """The costs the study states (Section 4.3; Appendix A, Table A.1) and the estimate of the same case here: of
-    config/paper.yaml's jobs, or of the given (job, estimate) pairs and their cost model (estimate.summarize's)."""
+    config/paper.yaml's jobs, or of the given (job, estimate) pairs and their cost model (pricing.summarize's)."""
     if estimates is None:
-        from analysis.cost.estimate import planned_jobs
         paper = ["config/paper.yaml"]
         model = CostModel(paper)
         estimates = [(j, model.job(j)) for j in planned_jobs(paper, forceall=True)]
@@ -154,16 +153,25 @@ def study_costs(model=None, estimates=None):
 
 def write_tables(rows, names):
     import pandas as pd
+
+    from analysis.tables import PROVENANCE_COLUMNS, check_tables, provenance_line, stamped
+    from plan.config import load, table_provenance
+
+    # every case's config is merged over config.yaml: its engine_model is the runs', its tier this machine's (each
+    # row's own size is its case)
+    made_with = table_provenance(load())
     table = os.path.join(TABLES, "estimate_check")
     df = pd.DataFrame(rows)
     old = pd.read_csv(table + ".csv") if os.path.exists(table + ".csv") and names else None
     if old is not None:  # a check of some cases replaces those cases' rows only
+        check_tables([table + ".csv"], made_with)  # rows of another model are not kept
+        old = old.drop(columns=[c for c in PROVENANCE_COLUMNS if c in old])
         df = pd.concat([old[~old["case"].isin(df["case"].unique())], df], ignore_index=True)
-    df.to_csv(table + ".csv", index=False, float_format="%.4g")
+    stamped(df, made_with).to_csv(table + ".csv", index=False, float_format="%.4g")
     sim = df[df["cpu_s"] >= SHORT_S]
     within = int(sim["within_target"].sum())
     with open(table + ".md", "w") as f:
-        f.write("# The cost estimate against real runs\n\n"
+        f.write("# The cost estimate against real runs\n\n" + provenance_line(made_with) + "\n\n"
                 "Made by `python -m analysis.cost.estimate --check` (cases: analysis/cost/estimate_check.yaml). "
                 "Predicted: `make estimate`'s model before the run (packings counted by the GenGeo model); "
                 "measured: the job's Snakemake benchmark (wall time s of a one-thread job alone on its core, i.e. its CPU "

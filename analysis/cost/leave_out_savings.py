@@ -42,8 +42,9 @@ import yaml
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, ROOT)
 from analysis.records import read_record  # noqa: E402
-from analysis.tables import write_table  # noqa: E402
+from analysis.tables import check_records, check_tables, write_table  # noqa: E402
 from plan import brazilian, calving, stretching, uniaxial_compression  # noqa: E402
+from plan.config import table_provenance  # noqa: E402
 from plan.scenes import SCENES  # noqa: E402
 
 SCRIPTS = os.path.join(ROOT, "yade_scripts")
@@ -435,20 +436,34 @@ def main(argv=None):
             rows += measured_rows(config, files, args.steps, args.repeat, workdir)
     rows += absent_items()
 
+    made_with = table_provenance(config)  # the runs above are the config's model; so must the records below be
+
     def records(scene):
-        return sorted(glob.glob(os.path.join(runs, scene, "*.h5")))
-    committed = os.path.join(ROOT, "results", "tables")
+        paths = sorted(glob.glob(os.path.join(runs, scene, "*.h5")))
+        check_records(paths, made_with)
+        return paths
+
+    def committed(scene, name):
+        """A committed table, read where `scene` has no records here; it must be of the config's model too."""
+        path = os.path.join(ROOT, "results", "tables", name)
+        if not records(scene) and os.path.exists(path):
+            check_tables([path], made_with)
+        return path
     steps = pd.DataFrame(compression_steps(records("uniaxial_compression"), study)
-                         + brazilian_steps(records("brazilian"), os.path.join(committed, "brazilian_scaling.csv"), config, study)
-                         + stretching_steps(records("stretching"), os.path.join(committed, "stretching_strength.csv"), config, study)
-                         + calving_steps(records("calving"), os.path.join(committed, "calving_impact.csv"), config, study))
+                         + brazilian_steps(records("brazilian"), committed("brazilian", "brazilian_scaling.csv"),
+                                           config, study)
+                         + stretching_steps(records("stretching"), committed("stretching", "stretching_strength.csv"),
+                                            config, study)
+                         + calving_steps(records("calving"), committed("calving", "calving_impact.csv"), config, study))
     if len(steps):
         steps["saving_vs_study_end_pct"] = 100.0 * (1.0 - steps.steps / steps.steps_to_study_end)
         steps["saving_vs_study_steps_pct"] = 100.0 * (1.0 - steps.steps / steps.study_steps)
         rows += steps_summary(steps)
-        write_table(steps, os.path.join(tables, "leave_out_steps.csv"), os.path.join(tables, "leave_out_steps.md"))
+        write_table(steps, os.path.join(tables, "leave_out_steps.csv"), os.path.join(tables, "leave_out_steps.md"),
+                    provenance=made_with)
     frame = pd.DataFrame(rows)
-    write_table(frame, os.path.join(tables, "leave_out_savings.csv"), os.path.join(tables, "leave_out_savings.md"))
+    write_table(frame, os.path.join(tables, "leave_out_savings.csv"), os.path.join(tables, "leave_out_savings.md"),
+                provenance=made_with)
     cols = [c for c in ("scene", "item", "wall_with_s", "wall_without_s", "saving_s", "saving_pct", "loop_saving_pct",
                         "saving_equal_sim_time_pct", "noise_pct", "beyond_noise",
                         "steps", "steps_to_end", "steps_saving_pct", "steps_vs_study_fixed_pct") if c in frame]

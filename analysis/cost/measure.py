@@ -397,7 +397,7 @@ def measure_light(case_names):
     """CPU seconds and RSS of the rules that simulate nothing, from the Snakemake benchmarks of check cases
     that have run (analysis/cost/estimate_check.yaml; each case's own dry run names its benchmark files)."""
     from analysis.cost.check import case_config, cases, measured
-    from analysis.cost.estimate import planned_jobs
+    from analysis.cost.pricing import planned_jobs
     from analysis.cost.scenes import scene_of
     rows = {}
     for name, case in cases(case_names).items():

@@ -175,11 +175,13 @@ class FinishedRuns:
         self.uniaxial = read_csv(os.path.join(tables, "uniaxial_micro_macro.csv"))
         self.stretching = read_csv(os.path.join(tables, "stretching_strength.csv"))
         self.calving = read_csv(os.path.join(tables, "calving_impact.csv"))
-        self.steps = read_csv(os.path.join(tables, "leave_out_steps.csv"))
+        # the last leave-out measurement (engine_model yade; results/tables/yade_model/README.md): only the calving
+        # runs' preload share is read from it
+        self.steps = read_csv(os.path.join(tables, "yade_model", "leave_out_steps.csv"))
         self.engines = read_csv(os.path.join(tables, "engine_comparison.csv"))
         self.sources = [os.path.relpath(os.path.join(tables, f), ROOT) for f in (
             "brazilian_scaling.csv", "uniaxial_micro_macro.csv", "stretching_strength.csv", "calving_impact.csv",
-            "leave_out_steps.csv", "engine_comparison.csv")]
+            "yade_model/leave_out_steps.csv", "engine_comparison.csv")]
 
     def esys_step_ratio(self, scene):
         """ESyS steps / YADE steps of the engine comparison's cases of a scene (engine_comparison.csv): the median

@@ -1,4 +1,4 @@
-"""Where a YADE step goes on the study's model, and what YADE's own options save (`make bench`; issue 20 item 5).
+"""Where a YADE step goes on the study's model, and what YADE's own options save (`make bench`).
 
     python analysis/cost/profile_scene.py [--config config/config.yaml] [--steps 2000]
 

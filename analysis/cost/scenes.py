@@ -324,7 +324,7 @@ class CostModel:
     def calving_settle(self, o):
         """Water under gravity until at rest: steps = settling time / dt, the settling time that of the settled
         waters made so far (`model.settle_time`: no law found; off by 4.5 x and 5.8 x on the two checked in
-        results/tables/estimate_check.md), within the config's [min_time_s, max_time_s]."""
+        results/tables/yade_model/estimate_check.md), within the config's [min_time_s, max_time_s]."""
         p = json.loads(o["params"])
         n, rmin, rmax, _, _ = self.packing(o["packing"])
         dt = time_step(p["density"], p["young_Pa"], rmin, rmax, p["dt_fraction"])

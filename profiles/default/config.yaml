@@ -1,5 +1,5 @@
 # Local profile: used automatically by `snakemake` in this directory (workflow-specific profile).
-cores: 2                    # one YADE thread per job, jobs in parallel (see README: -j1 is fastest here)
+cores: 2                    # one YADE thread per job, jobs in parallel (a YADE thread's speed-up at 2 is 1.2-1.3: analysis/cost/thread_speedup.csv)
 printshellcmds: false
 keep-going: true            # one failing parameter set does not stop the others
 rerun-incomplete: true

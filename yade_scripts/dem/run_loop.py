@@ -5,7 +5,7 @@ import signal
 
 from yade import *  # noqa: F401,F403  (O, CohFrictPhys, engines... live in yade's namespace)
 
-from dem.log import log
+from dem.log import Progress, log
 
 
 _signals = {"defer": False, "pending": None, "step": None}  # set by run_until when a Checkpoint is enabled
@@ -47,7 +47,7 @@ def advance(_dem_steps):
     return _dem_steps
 
 
-def run_until(record_every, sample, stops, max_steps, progress_every=10, checkpoint=None, watch=None):
+def run_until(record_every, sample, stops, max_steps, progress_every=10, checkpoint=None, watch=None, progress=None):
     """Advance in chunks of `record_every` steps, calling `sample()` after each chunk.
 
     `sample()` records one row and returns a dict for the stop checks; `stops` is a list of callables
@@ -57,9 +57,14 @@ def run_until(record_every, sample, stops, max_steps, progress_every=10, checkpo
     that chunk before its next row, so its rows fall on the same steps as an uncut run's).
     `watch` (a Watchdog with `every` > 0): its `quick()` runs every `every` steps inside a chunk; when it
     trips, the chunk ends there, one last row is recorded and its reason is returned.
+    `progress` (a dem.log.Progress: the run's planned ends and the values it shows): every `progress_every` records
+    and at the stop, a line with the step, the share of the way to the nearest planned end, the time left and those
+    values; without one, the share of the step cap and every number of the sampled state.
     """
     n = 0
     reason = None
+    progress = progress or Progress()
+    progress.open()
     every = watch.every if watch is not None else 0
     if checkpoint is not None and checkpoint.enabled:
         _signals["defer"] = True
@@ -76,6 +81,8 @@ def run_until(record_every, sample, stops, max_steps, progress_every=10, checkpo
                 reason = watch.quick()
         state = sample()
         n += 1
+        if n == 1:
+            progress.begin(state, O.iter, max_steps)
         for stop in ([] if reason else stops):
             reason = stop(state)
             if reason:
@@ -85,6 +92,5 @@ def run_until(record_every, sample, stops, max_steps, progress_every=10, checkpo
         if reason is None and checkpoint is not None:
             checkpoint.at_chunk_end()
         if n % progress_every == 0 or reason:
-            log("step {} t={:.3e}s {}".format(
-                O.iter, O.time, " ".join(f"{k}={v:.4g}" for k, v in state.items() if isinstance(v, float))))
+            log(progress.line(state, O.iter, O.time, max_steps, reason))
     return reason, O.iter

@@ -1,8 +1,8 @@
 """What a calibration (config `calibration.<name>`) means: targets, micro parameters, defaults. Plain Python.
 
-Shared by the config check (plan/checks.py), the workflow (rules/common.smk), the record side
+Shared by the config check (plan/checks.py), the plan (plan/calibration.py), the record side
 (analysis/calibration.py, the workflow's venv) and the GrainLearning side (analysis/calibration_gl.py, .venv-gl):
-nothing here imports more than the standard library.
+nothing here imports more than the standard library (plan/__init__.py imports nothing either).
 
 Targets (SI) and the scene whose record gives each (the definitions are the scenes' own):
 - macro_young_Pa, macro_poisson, peak_stress_Pa: uniaxial compression (analysis/uniaxial.py: gauge-zone fit between
