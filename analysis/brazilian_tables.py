@@ -93,8 +93,11 @@ def curvature_curves(x, y, sigma, xs):
     affine in x: the same curve as a quadratic in x; key 'quadratic') and y = a + b x^p for p in
     claim_stats.ALTERNATIVE_EXPONENTS (key p), each weighted by 1/sigma as the test is (a point of sd 0 left out, as
     there). {} below the test's 4 points."""
+    keep = np.isfinite(x) & np.isfinite(y)  # the points claim_stats.curvature keeps
     if sigma is not None:
-        x, y, sigma = x[sigma > 0], y[sigma > 0], sigma[sigma > 0]
+        keep &= np.isfinite(sigma) & (sigma > 0)
+    x, y = x[keep], y[keep]
+    sigma = None if sigma is None else sigma[keep]
     if len(x) < 4 or np.ptp(x) == 0:
         return {}
     w = np.ones_like(y) if sigma is None else 1.0 / sigma

@@ -259,7 +259,7 @@ def main(argv=None):
         kept = [pd.read_csv(path) for path in paths]
         # the kept tables' provenance columns that the new rows do not carry are stamped again on writing
         frame, cheapest = (pd.concat([k[~k.scene.isin(list(ladder))].drop(columns=[c for c in PROVENANCE_COLUMNS
-                                                                                     if c not in new]), new],
+                                                                                     if c in k.columns]), new],
                                      ignore_index=True)
                            for k, new in zip(kept, (frame, cheapest)))
     frame = frame.sort_values(["scene", "output", "wall_s"])[COLUMNS]

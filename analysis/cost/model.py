@@ -175,13 +175,15 @@ class FinishedRuns:
         self.uniaxial = read_csv(os.path.join(tables, "uniaxial_micro_macro.csv"))
         self.stretching = read_csv(os.path.join(tables, "stretching_strength.csv"))
         self.calving = read_csv(os.path.join(tables, "calving_impact.csv"))
-        # the last leave-out measurement (engine_model yade; results/tables/yade_model/README.md): only the calving
-        # runs' preload share is read from it
-        self.steps = read_csv(os.path.join(tables, "yade_model", "leave_out_steps.csv"))
+        # the leave-out measurement (only the calving runs' preload share is read from it): `snakemake
+        # leave_out_savings`'s, else the last one kept, made with engine_model yade (results/tables/yade_model/README.md)
+        steps = next(f for f in ("leave_out_steps.csv", "yade_model/leave_out_steps.csv")
+                     if os.path.exists(os.path.join(tables, f)) or f.startswith("yade_model"))
+        self.steps = read_csv(os.path.join(tables, steps))
         self.engines = read_csv(os.path.join(tables, "engine_comparison.csv"))
         self.sources = [os.path.relpath(os.path.join(tables, f), ROOT) for f in (
             "brazilian_scaling.csv", "uniaxial_micro_macro.csv", "stretching_strength.csv", "calving_impact.csv",
-            "yade_model/leave_out_steps.csv", "engine_comparison.csv")]
+            steps, "engine_comparison.csv")]
 
     def esys_step_ratio(self, scene):
         """ESyS steps / YADE steps of the engine comparison's cases of a scene (engine_comparison.csv): the median
