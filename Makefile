@@ -59,7 +59,7 @@ study: install  ## the whole default (laptop-scale) study: every scene, table an
 test: install .chromium-installed  ## the test suite: real YADE, real Slurm, the report in a real browser (about 20 min)
 	$(VENV)/bin/python -m pytest tests -v -ra
 
-# The tests that run no engine, no Snakemake and no Slurm (pytest.ini's markers): the venv alone
+# The tests that run no engine, no Snakemake and no Slurm (pytest.ini's markers); the install is make test's venv step
 test-fast: $(VENV)/.installed  ## the tests that need neither YADE, ESyS, GenGeo, Snakemake nor Slurm (a few minutes)
 	$(VENV)/bin/python -m pytest tests -q -m "not engine and not workflow and not slurm and not study_size"
 

@@ -17,7 +17,7 @@ calibration:
     parameters:                     # uniform priors, SI; truth: 1e11 Pa, 0.25, 1e8 Pa
       young_Pa: {min: 5.0e+10, max: 2.0e+11}
       poisson: {min: 0.1, max: 0.4}
-      cohesion_Pa: {min: 5.0e+7, max: 2.0e+8}   # cohesion/E 2.5e-4 to 4e-3: every sample breaks (README: <= 0.01)
+      cohesion_Pa: {min: 5.0e+7, max: 2.0e+8}   # cohesion/E 2.5e-4 to 4e-3: every sample breaks (docs/uniaxial_compression.md: <= 0.01)
     samples: 15                     # runs per iteration: 5 per parameter
     max_iterations: 3
     ess_target: 0.3                 # GrainLearning's default

@@ -18,8 +18,8 @@ calibration:
       peak_stress_Pa: {value: 7.38e+7, relative_uncertainty: 0.10}
       tensile_strength_Pa: {value: 1.17e+6, relative_uncertainty: 0.20}
     parameters:                     # uniform priors, SI
-      young_Pa: {min: 1.5e+10, max: 5.0e+10}   # macro/micro E is about 0.63 on the default cylinder (README)
-      poisson: {min: 0.05, max: 0.5}           # macro nu moves only from 0.16 to 0.19 over micro nu 0.15-0.5 (README)
+      young_Pa: {min: 1.5e+10, max: 5.0e+10}   # macro/micro E is about 0.63 on the default cylinder (docs/uniaxial_compression.md)
+      poisson: {min: 0.05, max: 0.5}           # macro nu moves only from 0.16 to 0.19 over micro nu 0.15-0.5 (results/tables/uniaxial_micro_macro.md)
       cohesion_Pa: {min: 5.0e+6, max: 8.0e+7}
       tan_angle: {min: 0.2, max: 3.0}
     fixed: {density: 2200.0}

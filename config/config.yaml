@@ -1,5 +1,5 @@
 # Default, laptop-scale study (2 cores). Every key is checked against config/schema.yaml at start.
-# Units are SI unless a key says otherwise. See README.md for the reasoning behind each choice.
+# Units are SI unless a key says otherwise. The reasoning behind each choice: docs/<scene>.md.
 
 results_dir: results
 reference_dir: reference          # the study's own tables (CSV), copied from the study

@@ -1,4 +1,4 @@
-# Audits of issue #6: the study's own settings against its stability bound (free: part of `all`), and
+# Audits: the study's own settings against its stability bound (free: part of `all`), and
 # what leaving out what a scene does not need saves (`snakemake leave_out_savings`: short YADE runs).
 # Outputs and inputs: plan/audit.py.
 

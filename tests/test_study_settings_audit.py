@@ -23,7 +23,7 @@ def tables(tmp_path_factory):
 
 
 def test_stiffest_compression_set_matches_the_issue_figure():
-    # E = 1e12 Pa (1e6 MPa), rho 2260, Rmin 0.3 mm, Rmax 3 mm: about 9e-9 s (README, issue #6)
+    # E = 1e12 Pa (1e6 MPa), rho 2260, Rmin 0.3 mm, Rmax 3 mm: about 9e-9 s (docs/study_settings_audit.md)
     bound = audit.eq21_bound(2260.0, 1e12, 0.3e-3, 3e-3)
     assert 8.5e-9 < bound < 9.5e-9
     assert bound == pytest.approx(math.sqrt(4 / 3 * math.pi * 2260 * 0.3e-3 ** 3 / (1e12 * 3e-3)), rel=1e-12)

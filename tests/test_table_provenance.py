@@ -13,8 +13,6 @@ from analysis.tables import (PROVENANCE_COLUMNS, ProvenanceError, check_records,
                              with_provenance_line, write_table)
 from plan.config import NO_ENGINE, ROOT, load, table_provenance
 
-pytestmark = []  # neither an engine nor Snakemake
-
 pytestmark = []  # needs neither an engine nor Snakemake
 
 TABLES = os.path.join(ROOT, "results", "tables")

@@ -1,4 +1,4 @@
-"""What leaving out what a scene does not need saves (issue #6): wall time with and without each item.
+"""What leaving out what a scene does not need saves: wall time with and without each item.
 
     python -m analysis.cost.leave_out_savings --config config/config.yaml --tables results/tables \
         --compression-packing P.h5 --brazilian-packing P.h5 --stretching-packing P.h5 \
