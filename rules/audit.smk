@@ -14,7 +14,7 @@ rule study_settings_audit:
         table=report(f"{RESULTS}/tables/study_settings_audit.csv", caption="../report/tables/study_settings_audit.rst", category="7 Audits", subcategory="tables"),
         md=f"{RESULTS}/tables/study_settings_audit.md",
     params:
-        provenance=to_json(table_provenance(config, engine=False)),
+        provenance=NO_ENGINE_PROVENANCE,
         python=PYTHON,
         reference=lambda wildcards, input: os.path.dirname(input.study[0]),
         tables=lambda wildcards, output: os.path.dirname(output.table),
@@ -75,7 +75,7 @@ rule claims_before_after:
         table=report(f"{RESULTS}/tables/claims_before_after.csv", caption="../report/tables/claims_before_after.rst", category="7 Audits", subcategory="tables"),
         md=f"{RESULTS}/tables/claims_before_after.md",
     params:
-        provenance=to_json(table_provenance(config)),
+        provenance=TABLE_PROVENANCE,
         python=PYTHON,
         stages=lambda wildcards: " ".join(f"--stage '{label}={folder}'" for label, folder in audit.claims_stages(config)),
         after=lambda wildcards, input: os.path.dirname(input.after[0]),

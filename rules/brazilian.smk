@@ -50,7 +50,7 @@ rule brazilian_tables:
         scaling_figure=report(f"{RESULTS}/figures/brazilian_scaling.png", caption="../report/figures/brazilian_scaling.rst", category="3 Brazilian test", subcategory="figures"),
         disc_figure=report(f"{RESULTS}/figures/brazilian_broken_disc.png", caption="../report/figures/brazilian_broken_disc.rst", category="3 Brazilian test", subcategory="figures"),
     params:
-        provenance=to_json(table_provenance(config)),
+        provenance=TABLE_PROVENANCE,
         python=PYTHON,
         scatter=scatter_arg,
         tiers=claims.tier_args(config, "brazilian"),

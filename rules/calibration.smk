@@ -95,7 +95,7 @@ rule calibration_collect:
     wildcard_constraints:
         batch=r"iter\d+|truth|verify",
     params:
-        provenance=to_json(table_provenance(config)),
+        provenance=TABLE_PROVENANCE,
         python=PYTHON,
         spec=get_calibration_step_spec("targets", "scenes", "fixed"),
         samples=lambda wildcards, input: f"--samples {input.samples}" if "samples" in input.keys() else "",
@@ -213,7 +213,7 @@ rule calibration_table:
                      category="9 Calibration", subcategory="tables"),
         table_md=f"{RESULTS}/tables/calibration_{{name}}.md",
     params:
-        provenance=to_json(table_provenance(config)),
+        provenance=TABLE_PROVENANCE,
         python=PYTHON,
         spec=get_calibration_step_spec("samples", "truth", "scenes"),
         targets=calibration_input("targets"),

@@ -81,7 +81,7 @@ rule calving_tables:
                           caption="../report/figures/calving_snapshots.rst", category="5 Glacier calving",
                           subcategory="snapshots per scenario") for scenario in calving.scenarios(config)],
     params:
-        provenance=to_json(table_provenance(config)),
+        provenance=TABLE_PROVENANCE,
         reference=lambda wildcards, input: os.path.dirname(input.study[0]),
         tables=lambda wildcards, output: os.path.dirname(output.claims),
         figures=lambda wildcards, output: os.path.dirname(output.figures[0]),

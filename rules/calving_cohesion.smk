@@ -32,7 +32,7 @@ rule calving_cohesion_table:
         table=f"{RESULTS}/tables/calving_cohesion.csv",
         table_md=f"{RESULTS}/tables/calving_cohesion.md",
     params:
-        provenance=to_json(table_provenance(config)),
+        provenance=TABLE_PROVENANCE,
         python=PYTHON,
     log:
         f"{RESULTS}/logs/calving_cohesion_table.log",

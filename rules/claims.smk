@@ -11,7 +11,7 @@ rule claims_summary:
         table=report(f"{RESULTS}/tables/claims_summary.csv", caption="../report/tables/claims_summary.rst", category="1 Claims summary", subcategory="tables"),
         md=f"{RESULTS}/tables/claims_summary.md",
     params:
-        provenance=to_json(table_provenance(config)),
+        provenance=TABLE_PROVENANCE,
         python=PYTHON,
     log:
         f"{RESULTS}/logs/claims_summary.log",
@@ -37,7 +37,7 @@ rule claims_power:
         table=report(f"{RESULTS}/tables/claims_power.csv", caption="../report/tables/claims_power.rst", category="6 Seed scatter and power", subcategory="tables"),
         md=f"{RESULTS}/tables/claims_power.md",
     params:
-        provenance=to_json(table_provenance(config)),
+        provenance=TABLE_PROVENANCE,
         python=PYTHON,
         scatter=lambda wildcards, input: f"--scatter {input.scatter}" if input.scatter else "",
         config=" ".join(["config/config.yaml", *(os.path.relpath(str(f), workflow.basedir) for f in workflow.overwrite_configfiles)]),  # the run's own (--config aside)

@@ -56,6 +56,10 @@ def to_json(params):
     return json.dumps(params, sort_keys=True)
 
 
+TABLE_PROVENANCE = to_json(table_provenance(config))  # every table rule's --provenance: its engine_model, tier columns
+NO_ENGINE_PROVENANCE = to_json(table_provenance(config, engine=False))  # that of a table made from no engine run
+
+
 resources_for = partial(resources, config)  # resources_for(rule_name)
 threads_for = partial(threads, config)
 

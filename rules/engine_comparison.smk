@@ -139,7 +139,7 @@ rule engine_comparison_table:
         table=f"{RESULTS}/tables/engine_comparison.csv",
         table_md=f"{RESULTS}/tables/engine_comparison.md",
     params:
-        provenance=to_json(table_provenance(config)),
+        provenance=TABLE_PROVENANCE,
         python=PYTHON,
         reference=lambda wildcards, input: os.path.dirname(input.study[0]),
         cases=lambda wildcards: json.dumps(engine_comparison.case_table(config)),

@@ -102,7 +102,7 @@ rule error_vs_runtime:
         figures=[report(f"{RESULTS}/figures/error_vs_runtime_{scene}.png", caption="../report/figures/error_vs_runtime.rst",
                         category="8 Error against run time", subcategory="figures") for scene in ladder.scenes(config)],
     params:
-        provenance=to_json(table_provenance(config)),
+        provenance=TABLE_PROVENANCE,
         ladder=to_json(ladder.analysis_params(config)),
         benchmarks=f"{RESULTS}/benchmarks/ladder",
         tables=lambda wildcards, output: os.path.dirname(output.table),

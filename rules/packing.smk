@@ -61,7 +61,7 @@ rule packings_table:
         table=report(f"{RESULTS}/tables/packings.csv", caption="../report/tables/packings.rst", category="7 Audits", subcategory="tables"),
         table_md=f"{RESULTS}/tables/packings.md",
     params:
-        provenance=to_json(table_provenance(config, engine=False)),
+        provenance=NO_ENGINE_PROVENANCE,
         python=PYTHON,
         names=to_json(packings.table_names(config)),
     log:

@@ -35,7 +35,7 @@ rule radius_ratio_tables:
         runs_md=f"{RESULTS}/tables/uniaxial_radius_ratio_runs.md",
         figure=f"{RESULTS}/figures/uniaxial_radius_ratio.png",
     params:
-        provenance=to_json(table_provenance(config)),
+        provenance=TABLE_PROVENANCE,
         python=PYTHON,
         reference=lambda wildcards, input: os.path.dirname(input.study[0]),
         tables=lambda wildcards, output: os.path.dirname(output.summary),

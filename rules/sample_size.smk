@@ -53,7 +53,7 @@ if not TABLES_ONLY:
             table=f"{RESULTS}/tables/gengeo_count_density.csv",
             table_md=f"{RESULTS}/tables/gengeo_count_density.md",
         params:
-            provenance=to_json(table_provenance(config, engine=False)),
+            provenance=NO_ENGINE_PROVENANCE,
             python=GENGEO_PYTHON,
             args=lambda wildcards: sample_size.count_args(config),
         log:
@@ -84,7 +84,7 @@ rule sample_size_table:
         fit_md=f"{RESULTS}/tables/uniaxial_sample_size_fit.md",
         figure=f"{RESULTS}/figures/uniaxial_sample_size.png",
     params:
-        provenance=to_json(table_provenance(config)),
+        provenance=TABLE_PROVENANCE,
         python=PYTHON,
         reference=lambda wildcards, input: os.path.dirname(input.study[0]),
         settings=lambda wildcards: to_json(sample_size.analysis_params(config)),

@@ -39,7 +39,7 @@ rule stability_table:
         table=report(f"{RESULTS}/tables/stability.csv", caption="../report/tables/stability.rst", category="7 Audits", subcategory="tables"),
         table_md=f"{RESULTS}/tables/stability.md",
     params:
-        provenance=to_json(table_provenance(config)),
+        provenance=TABLE_PROVENANCE,
         python=PYTHON,
         tolerance=stability.section(config).get("imbalance_tolerance", 0.01),
     log:

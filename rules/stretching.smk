@@ -50,7 +50,7 @@ rule stretching_tables:
         figures=[report(f"{RESULTS}/figures/stretching_{name}.png", caption=f"../report/figures/stretching_{name}.rst",
                         category="4 Uniaxial stretching", subcategory="figures") for name in stretching.FIGURES],
     params:
-        provenance=to_json(table_provenance(config)),
+        provenance=TABLE_PROVENANCE,
         reference=lambda wildcards, input: os.path.dirname(input.study[0]),
         tables=lambda wildcards, output: os.path.dirname(output[0]),
         figures=lambda wildcards, output: os.path.dirname(output[-1]),

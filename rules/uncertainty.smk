@@ -92,7 +92,7 @@ rule seed_scatter:
         table=report(f"{RESULTS}/tables/seed_scatter.csv", caption="../report/tables/seed_scatter.rst", category="6 Seed scatter and power", subcategory="tables"),
         table_md=f"{RESULTS}/tables/seed_scatter.md",
     params:
-        provenance=to_json(table_provenance(config)),
+        provenance=TABLE_PROVENANCE,
         runs=to_json(uncertainty.runs(config)),
         calving=to_json(calving.analysis_params(config) if enabled(config, "calving") else {}),
         python=PYTHON,

@@ -51,7 +51,7 @@ rule uniaxial_compression_tables:
         energy_figure=report(f"{RESULTS}/figures/uniaxial_energy_shares.png", caption="../report/figures/uniaxial_energy_shares.rst", category="2 Uniaxial compression", subcategory="figures"),
         young_figure=report(f"{RESULTS}/figures/uniaxial_micro_vs_macro_young.png", caption="../report/figures/uniaxial_micro_vs_macro_young.rst", category="2 Uniaxial compression", subcategory="figures"),
     params:
-        provenance=to_json(table_provenance(config)),
+        provenance=TABLE_PROVENANCE,
         reference=lambda wildcards, input: os.path.dirname(input.study[0]),
         tables=lambda wildcards, output: os.path.dirname(output.micro_macro),
         figures=lambda wildcards, output: os.path.dirname(output.young_figure),
